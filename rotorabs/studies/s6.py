@@ -25,7 +25,7 @@ import pandas as pd
 import xarray as xr
 
 from rotorabs import linear, rotors
-from rotorabs.claims import claim_row, study_table, thesis_value
+from rotorabs.claims import claim_row, not_covered_row, study_table, thesis_value
 from rotorabs.datasets import variable
 from rotorabs.models import euler_spring as euler
 from rotorabs.models import fluid_elastic as fe
@@ -36,7 +36,8 @@ from rotorabs.studies.two_dof import MODES, labelled_modes, modal_variables
 
 FT_TO_IN = 12.0
 STATIC_LIMIT = 0.017
-"""Static displacement /R of the piecewise spring (Section 6.2.1), used as the device target."""
+"""Static displacement /R of the piecewise spring (Section 6.2.1): the device target, and the chosen
+``x_static`` of Eq. 6.4 (the thesis states only this result; Eq. 6.4 makes it the equilibrium)."""
 MU_T_MAX = 0.1
 """Largest tuning-mass ratio counted as a practical fluid-elastic device (assumption, see docs)."""
 
@@ -122,6 +123,7 @@ def fluid_elastic_best(ds: xr.Dataset, static_limit=STATIC_LIMIT, mu_t_max=MU_T_
 # --------------------------------------------------------------------------- piecewise nonlinear spring
 
 def _rotor_system(rotor, a, alpha_m, zeta_a, nu_zeta, alpha_f=1.0):
+    """Dimensional 2-dof system (:func:`rotorabs.models.nonlinear_spring.two_dof`) of ``rotor`` and the rotor."""
     r = rotors.load(rotor)
     m, R, Omega = (float(r.value(k)) for k in ("mass_per_length", "radius", "rotor_speed"))
     return ns.two_dof(m, R, Omega, a, alpha_m, zeta_a, alpha_f=alpha_f, nu_zeta=nu_zeta), r
@@ -132,18 +134,21 @@ NONLINEAR_CASES = ("piecewise", "piecewise_inboard_kink", "constant_tuned")
 
 def nonlinear_spring(rotor="bo105", a=0.3, alpha_m=0.05, zeta_a=0.3, nu_zeta=0.7, x_static=STATIC_LIMIT,
                      t_end=10.0, t_impulse=5.0, impulse_lag_deg=1.0, kink_fraction=0.9, n_cycles=3,
-                     n_out=4001, force_range=(0.0, 2.0), n_force=401) -> xr.Dataset:
+                     n_out=4001, force_range=(0.0, 2.0), n_force=401, mean_window=1.0) -> xr.Dataset:
     """Section 6.2.1: the piecewise spring on the 2-dof blade (Eq. 6.3), time simulation from rest.
 
-    Parameters (plain): ``rotor`` name of a rotor file (uniform blade: mass
-    per length, radius, rotor speed), absorber ``a`` (/R), ``alpha_m``,
+    Parameters (plain): ``rotor`` (uniform blade: mass per length, radius,
+    rotor speed) is a package rotor name, a path to a rotor YAML or a loaded
+    Rotor; absorber ``a`` (/R), ``alpha_m``,
     ``zeta_a``; ``nu_zeta`` the rotating lag frequency (/rev) of the 2-dof
     model; ``x_static`` the chosen static displacement (/R, Eq. 6.4);
     ``t_end``, ``t_impulse`` (s); ``impulse_lag_deg`` sizes the lag impulse
     ``H = I_eff omega_zeta * impulse_lag_deg`` (the lag amplitude it would give
     an undamped lag oscillator, deg); ``kink_fraction`` places the kink of the
     validation case; ``n_cycles`` peaks for the log decrement;
-    ``force_range`` (ft) and ``n_force`` for the force-displacement curve.
+    ``force_range`` (ft) and ``n_force`` for the force-displacement curve;
+    ``mean_window`` (s) the stretch before the impulse averaged for
+    ``settled_displacement``.
 
     Cases (dimension ``case``): ``piecewise`` (Eqs. 6.4, 6.5 as printed; the
     static equilibrium is the kink itself), ``piecewise_inboard_kink`` (kink
@@ -152,7 +157,10 @@ def nonlinear_spring(rotor="bo105", a=0.3, alpha_m=0.05, zeta_a=0.3, nu_zeta=0.7
     constant tuned spring).
 
     Variables: ``lag`` (deg) and ``absorber`` (ft) over ``case, time``;
-    ``log_decrement_damping`` (1) per case; ``static_displacement`` (ft);
+    ``log_decrement_damping`` (1) per case; ``static_displacement`` (ft,
+    the closed-form equilibrium of the spring under the centrifugal load) and
+    ``settled_displacement`` (ft, mean of the simulated absorber displacement
+    over ``mean_window`` before the impulse) per case;
     ``eigen_damping`` (1, lag and absorber modes of the linear system about
     the equilibrium on the tuned branch, the same for every case);
     ``spring_force`` and ``centrifugal_force`` (lbf) over ``displacement`` (ft).
@@ -165,9 +173,10 @@ def nonlinear_spring(rotor="bo105", a=0.3, alpha_m=0.05, zeta_a=0.3, nu_zeta=0.7
         "constant_tuned": None,
     }
     H = system.M[0, 0] * system.omega_zeta * np.radians(impulse_lag_deg)
-    lag, absorber, decay, static = [], [], [], []
+    lag, absorber, decay, static, settled = [], [], [], [], []
     for name in NONLINEAR_CASES:
         t, q, _ = ns.simulate(system, springs[name], t_end, t_impulse, H, n_out=n_out)
+        settled.append(q[(t >= t_impulse - mean_window) & (t < t_impulse), 1].mean())
         lag.append(np.degrees(q[:, 0]))
         absorber.append(q[:, 1])
         decay.append(ns.log_decrement(t, q[:, 0], t_impulse, n_cycles)[0])
@@ -186,6 +195,9 @@ def nonlinear_spring(rotor="bo105", a=0.3, alpha_m=0.05, zeta_a=0.3, nu_zeta=0.7
                                           "after the impulse"),
         "static_displacement": variable(np.array(static), ("case",), "ft",
                                         "absorber static displacement under the centrifugal load"),
+        "settled_displacement": variable(np.array(settled), ("case",), "ft",
+                                         f"mean simulated absorber displacement over {mean_window:g} s before "
+                                         "the impulse"),
         "eigen_damping": variable(labelled.damping_ratio, ("mode",), "1",
                                   "modal damping ratio of the linear system on the tuned branch"),
         "eigen_frequency": variable(labelled.frequency / (2 * np.pi), ("mode",), "Hz",
@@ -227,6 +239,8 @@ def euler_spring(rotor="bo105", a=0.3, alpha_m=0.05, zeta_a=0.3, nu_zeta=0.7, rp
                  displacement_max=0.4, n_displacement=401) -> xr.Dataset:
     """Sections 6.2.2-6.2.3: Euler spring, force-displacement over RPM (Fig. 6-7) and spin-up damping.
 
+    ``rotor`` (uniform blade: mass per length, radius, rotor speed) is a
+    package rotor name, a path to a rotor YAML or a loaded Rotor.
     The lag frequency ``omega_zeta = nu_zeta Omega_0`` is constant over speed
     (hub-hinge 2-dof model, spring-restrained hinge without centrifugal
     stiffening); the damper ``c_a`` is the full-speed one. Designs (dimension
@@ -370,11 +384,14 @@ def claims(fluid: xr.Dataset, nonlinear: xr.Dataset, thesis_claims: pd.DataFrame
               f"lag mode is {eig:.1f} % (log decrement of the lag angle mixes the two close modes)")))
     R = float(nonlinear["radius"])
     cid = "S6.nonlinear_spring.static"
-    rows.append(claim_row(cid, thesis_value(thesis_claims, cid), float(pw["static_displacement"]) / R, "R",
-                          tolerance=0.0005,
-                          note=(f"{FT_TO_IN * float(pw['static_displacement']):.2f} in; the chosen x_static of "
-                                "Eq. 6.4 (the equilibrium is the kink); tolerance half a unit of the last "
-                                "printed digit")))
+    rows.append(not_covered_row(thesis_claims, cid, (
+        f"an input, not a result: Eq. 6.4 sets k_static so that the spring alone balances the centrifugal "
+        f"load at the chosen x_static, so the static equilibrium is x_static by construction; the thesis "
+        f"states no other quantity (stiffness, kink) that fixes it, and its 0.017 R is used here as that "
+        f"input (x_static = {float(nonlinear['x_static']) / R:.4g} R). Computed for that spring: equilibrium "
+        f"{float(pw['static_displacement']) / R:.4g} R ({FT_TO_IN * float(pw['static_displacement']):.2f} in, "
+        f"thesis 3.3 in); mean of the simulated start-up before the impulse "
+        f"{float(pw['settled_displacement']) / R:.4g} R (the bilinear transient has not fully decayed)")))
     cid = "S6.constant_spring.static"
     rows.append(claim_row(cid, thesis_value(thesis_claims, cid), float(const["static_displacement"]), "ft",
                           note="constant tuned spring: x = a R / nu_zeta^2 (nu_zeta = 0.7)"))

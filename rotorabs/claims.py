@@ -22,9 +22,16 @@ COLUMNS = ["id", "thesis_value", "computed_value", "unit", "difference", "tolera
 REPRODUCED, DIFFERS, NOT_COVERED = "reproduced", "differs", "not covered"
 
 
-def load_thesis_claims(path) -> pd.DataFrame:
-    """The thesis claims table, ``thesis_value`` kept as printed (string)."""
-    return pd.read_csv(Path(path), dtype={"thesis_value": str})
+def load_thesis_claims(claims) -> pd.DataFrame:
+    """The thesis claims table, ``thesis_value`` kept as printed (string).
+
+    ``claims``: the CSV path (``str`` or :class:`~pathlib.Path`), or an already loaded table
+    (a DataFrame, returned as is). Every function taking ``thesis_claims`` goes through this, so
+    a workflow job can pass the CSV path.
+    """
+    if isinstance(claims, pd.DataFrame):
+        return claims
+    return pd.read_csv(Path(claims), dtype={"thesis_value": str})
 
 
 def default_tolerance(thesis_value: str) -> float:

@@ -4,26 +4,49 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import xarray as xr
 import yaml
 
+from rotorabs import rotors
 from rotorabs.claims import load_thesis_claims
 from rotorabs.datasets import check_conventions
 from rotorabs.studies import s3
 
 REPO = Path(__file__).resolve().parents[1]
-ROTOR = yaml.safe_load((REPO / "config/rotors/afdd.yaml").read_text())
-CLAIMS = load_thesis_claims(REPO / "data/thesis_claims.csv")
+CLAIMS_CSV = REPO / "data/thesis_claims.csv"
+CLAIMS = load_thesis_claims(CLAIMS_CSV)
 RPM = np.linspace(500, 1000, 201)
 
 
 @pytest.fixture(scope="module")
 def baseline():
-    return s3.rpm_sweep(ROTOR, RPM)
+    return s3.rpm_sweep(RPM)  # default rotor: the package AFDD rotor
 
 
 @pytest.fixture(scope="module")
 def sweep():
-    return s3.rpm_sweep(ROTOR, RPM, [0.3, 0.5, 0.7], [0.3, 0.5], [0.01, 0.03, 0.05])
+    return s3.rpm_sweep(RPM, [0.3, 0.5, 0.7], [0.3, 0.5], [0.01, 0.03, 0.05])
+
+
+def test_rotor_by_name_path_object_or_mapping(baseline):
+    path = rotors.path("afdd")
+    for rotor in ("afdd", path, str(path), rotors.load("afdd"), yaml.safe_load(path.read_text())):
+        xr.testing.assert_identical(s3.rpm_sweep(RPM, rotor=rotor), baseline)
+
+
+def test_user_rotor_file_is_read(tmp_path):
+    """A user rotor file with a stiffer lag flexure gives the sensitivity study's factor-1.1 row."""
+    raw = yaml.safe_load(rotors.path("afdd").read_text())
+    raw["parameters"]["lag_frequency_nonrotating"]["value"] *= 1.1
+    user = tmp_path / "stiff_lag.yaml"
+    user.write_text(yaml.safe_dump(raw))
+    stiff = s3.rpm_sweep(RPM, rotor=user)
+    sens = s3.baseline_sensitivity(RPM, [1.0], rotor=str(user))
+    np.testing.assert_allclose(sens["min_decay_rate"].sel(factor=1.0), float(stiff["decay_rate"].min()), rtol=1e-12)
+    nominal = s3.baseline_sensitivity(RPM, [1.1])
+    np.testing.assert_allclose(float(stiff["decay_rate"].min()),
+                               nominal["min_decay_rate"].sel(factor=1.1, parameter="lag_frequency_nonrotating"),
+                               rtol=1e-12)
 
 
 def test_dataset_layout_and_masking(sweep, baseline):
@@ -62,12 +85,14 @@ def test_stability_table_and_claims(sweep, baseline):
     weakest = table.sort_values(window[0]).iloc[0]
     assert (weakest.a, weakest.zeta_a, weakest.alpha_m) == (0.3, 0.5, 0.01)
     out = s3.claims(sweep, baseline, CLAIMS).set_index("id")
+    from_path = s3.claims(sweep, baseline, CLAIMS_CSV).set_index("id")  # the workflow passes the CSV path
+    assert from_path.equals(out)
     assert out.loc["S3.baseline.instability_rpm", "status"] == "reproduced"
     assert float(out.loc["S3.cases_stabilized", "computed_value"]) == table["instability_removed"].sum()
 
 
 def test_baseline_sensitivity_moves_the_instability(baseline):
-    sens = s3.baseline_sensitivity(ROTOR, RPM, [0.9, 1.0, 1.1])
+    sens = s3.baseline_sensitivity(RPM, [0.9, 1.0, 1.1])
     nominal = float(baseline["decay_rate"].min("mode").min("rpm"))
     np.testing.assert_allclose(sens["min_decay_rate"].sel(factor=1.0), nominal)
     # a stiffer lag flexure moves the coalescence to a higher speed

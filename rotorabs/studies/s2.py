@@ -21,7 +21,7 @@ import xarray as xr
 from scipy.optimize import minimize_scalar
 
 from rotorabs import linear
-from rotorabs.claims import claim_row, study_table, thesis_value
+from rotorabs.claims import claim_row, load_thesis_claims, study_table, thesis_value
 from rotorabs.datasets import complex_parts, variable
 from rotorabs.models import rigid_blade_radial as model
 from rotorabs.studies.grid import labelled_coordinate, parameter_grid
@@ -113,11 +113,12 @@ def absorber_amplitude_1rev(a, zeta_a, alpha_m, alpha_f, nu_zeta=0.7, zeta_L=0.0
     return xr.Dataset(data, coords=grid.coords)
 
 
-def table_5_3_cases(claims: pd.DataFrame) -> pd.DataFrame:
-    """The 27 rigid-blade rows of Table 5-3 from the thesis claims, as a tidy frame.
+def table_5_3_cases(thesis_claims) -> pd.DataFrame:
+    """The 27 rigid-blade rows of Table 5-3 from the thesis claims (CSV path or frame), as a tidy frame.
 
     Columns ``id, a, zeta_a, alpha_m, thesis`` (thesis damping in percent).
     """
+    claims = load_thesis_claims(thesis_claims)
     rows = claims[claims["id"].str.startswith("S2.table5-3.rigid.")].copy()
     params = rows["id"].str.extract(r"a=([\d.]+)\.zeta_a=([\d.]+)\.alpha_m=([\d.]+)").astype(float)
     return pd.DataFrame({
@@ -181,13 +182,13 @@ def table_5_3(cases: pd.DataFrame, nu_zeta: dict[str, float]) -> xr.Dataset:
     return xr.Dataset(data, coords=coords)
 
 
-def table_5_3_study(thesis_claims: pd.DataFrame, nu_zeta_chapter_2: float = 0.7,
+def table_5_3_study(thesis_claims, nu_zeta_chapter_2: float = 0.7,
                     bounds=(0.6, 0.85)) -> xr.Dataset:
     """Table 5-3 rigid column at the Chapter-2 ``nu_zeta`` and at the identified one.
 
     The identified value (:func:`identify_nu_zeta`) stands for the first lag
     frequency of the thesis' elastic BO-105-type blade, which Table 5-3 compares
-    against and which the thesis does not print.
+    against and which the thesis does not print. ``thesis_claims``: the claims CSV path or frame.
     """
     cases = table_5_3_cases(thesis_claims)
     nu = {"thesis_chapter_2": nu_zeta_chapter_2, "justified": identify_nu_zeta(cases, bounds)}
@@ -205,13 +206,14 @@ def table_5_3_frame(table: xr.Dataset) -> pd.DataFrame:
     return out
 
 
-def claims(modal: xr.Dataset, amplitude: xr.Dataset, table: xr.Dataset, thesis_claims: pd.DataFrame) -> pd.DataFrame:
+def claims(modal: xr.Dataset, amplitude: xr.Dataset, table: xr.Dataset, thesis_claims) -> pd.DataFrame:
     """The S2 rows of the thesis claims, each computed from the S2 datasets.
 
     ``table`` is the :func:`table_5_3` dataset; its Table 5-3 rows are taken at
     the ``nu_zeta`` marked ``justified`` (``nu_zeta_role``), with the value at
-    the thesis' Chapter-2 ``nu_zeta = 0.7`` in the note.
+    the thesis' Chapter-2 ``nu_zeta = 0.7`` in the note. ``thesis_claims``: the claims CSV path or frame.
     """
+    thesis_claims = load_thesis_claims(thesis_claims)
     rows = []
     lag = 100.0 * modal["damping_ratio"].sel(mode="lag")
     extra_dims = [d for d in lag.dims if d not in ("a", "zeta_a", "alpha_m", "alpha_f")]

@@ -1,7 +1,7 @@
 """Study S3 (thesis Chapter 3, Appendix A): rotor-body ground resonance with radial absorbers.
 
 The 8-degree-of-freedom multiblade model of :mod:`rotorabs.models.ground_resonance`
-(AFDD rotor of Bousman, ``config/rotors/afdd.yaml``) swept over rotor speed, with
+(AFDD rotor of Bousman, package rotor ``afdd``, :mod:`rotorabs.rotors`) swept over rotor speed, with
 the absorber tuned to ``alpha_f = 1`` at ``tuning_rpm`` and ``alpha_f`` varying with
 RPM (Eq. 3.84). Frequencies are fixed-frame, in Hz; decay rates ``-Re(s) Omega``
 in 1/s (negative = unstable); ``a`` is the absorber's distance from the hinge
@@ -17,14 +17,14 @@ flag ``diverged``.
 
 from __future__ import annotations
 
-import copy
 import logging
 
 import numpy as np
 import pandas as pd
 import xarray as xr
 
-from rotorabs.claims import claim_row, not_covered_row, study_table, thesis_value
+from rotorabs import rotors
+from rotorabs.claims import claim_row, load_thesis_claims, not_covered_row, study_table, thesis_value
 from rotorabs.datasets import complex_parts, variable
 from rotorabs.models import ground_resonance as model
 from rotorabs.studies.grid import coordinate, labelled_coordinate, parameter_grid
@@ -33,18 +33,20 @@ STABILITY_MODES = ("regressing_lag", "body_roll", "body_pitch", "regressing_abso
                    "regressing_flap", "progressing_flap", "progressing_absorber")
 
 
-def rpm_sweep(rotor: dict, rpm, a=0.0, zeta_a=0.0, alpha_m=0.0, tuning_rpm=750.0, label_rpm=500.0,
-              s_beta_star=None) -> xr.Dataset:
-    """Modes of the rotor-body system over ``rpm`` for a grid of absorbers.
+def rpm_sweep(rpm, a=0.0, zeta_a=0.0, alpha_m=0.0, tuning_rpm=750.0, label_rpm=500.0, s_beta_star=None,
+              rotor="afdd") -> xr.Dataset:
+    """Modes of the rotor-body system over ``rpm`` (RPM) for a grid of absorbers.
 
-    ``rotor`` is the rotor file as a dict; ``a``, ``zeta_a``, ``alpha_m`` are
-    scalars or 1-D sequences (dimensions in that order, then ``rpm`` and
-    ``mode``); ``alpha_m = 0`` is the baseline rotor without absorber.
+    ``a``, ``zeta_a``, ``alpha_m`` are scalars or 1-D sequences (dimensions in
+    that order, then ``rpm`` and ``mode``); ``alpha_m = 0`` is the baseline
+    rotor without absorber. ``rotor``: a package rotor name, a rotor file path,
+    a rotor file mapping or a :class:`rotorabs.rotors.Rotor` (SI units, Table C-1
+    layout), or the ``{name: value}`` dict of its parameters.
     """
     grid = parameter_grid(a=a, zeta_a=zeta_a, alpha_m=alpha_m)
     v = grid.values
     rpm = np.asarray(rpm, dtype=float)
-    res = model.sweep(rotor, rpm, v["a"], v["zeta_a"], v["alpha_m"], tuning_rpm=tuning_rpm,
+    res = model.sweep(_values(rotor), rpm, v["a"], v["zeta_a"], v["alpha_m"], tuning_rpm=tuning_rpm,
                       label_rpm=label_rpm, s_beta_star=s_beta_star)
     dims = grid.dims + ("rpm",)
     mdims = dims + ("mode",)
@@ -76,6 +78,13 @@ def rpm_sweep(rotor: dict, rpm, a=0.0, zeta_a=0.0, alpha_m=0.0, tuning_rpm=750.0
               "tuning_rpm": xr.Variable((), float(tuning_rpm), attrs={"units": "min-1",
                                                                     "long_name": "rotor speed where alpha_f = 1"})}
     return xr.Dataset(data, coords=coords)
+
+
+def _values(rotor) -> dict:
+    """``{name: value}`` of a rotor's parameters; a dict without ``parameters`` already is that."""
+    if isinstance(rotor, dict) and "parameters" not in rotor:
+        return rotor
+    return rotors.load(rotor).values()
 
 
 def _least_stable(ds: xr.Dataset, rpm_window=None):
@@ -129,12 +138,12 @@ def _instability(ds: xr.Dataset):
     return onset, lag_roll.min("rpm"), lag_roll.idxmin("rpm")
 
 
-def baseline_sensitivity(rotor: dict, rpm, factors, label_rpm=500.0) -> xr.Dataset:
+def baseline_sensitivity(rpm, factors, label_rpm=500.0, rotor="afdd") -> xr.Dataset:
     """How the baseline instability moves with the three assumed blade values.
 
     Each of ``flap_frequency_nonrotating``, ``lag_frequency_nonrotating`` and
     ``lag_damping`` is multiplied by each of ``factors`` in turn (the others at
-    their rotor-file values). Variables over ``(parameter, factor)``: ``onset_rpm``
+    their rotor-file values; ``rotor`` as in :func:`rpm_sweep`). Variables over ``(parameter, factor)``: ``onset_rpm``
     (first unstable speed, NaN if stable), ``min_decay_rate`` (1/s) and
     ``rpm_at_min``.
     """
@@ -142,12 +151,12 @@ def baseline_sensitivity(rotor: dict, rpm, factors, label_rpm=500.0) -> xr.Datas
     factors = np.asarray(factors, dtype=float)
     out = {k: np.full((len(names), factors.size), np.nan) for k in ("onset", "depth", "where")}
     log = logging.getLogger("rotorabs.job")
+    values = _values(rotor)
     for i, name in enumerate(names):
         for j, f in enumerate(factors):  # a few small sweeps, each batched over rpm
             log.info("sensitivity %d/%d: %s x %g", i * factors.size + j + 1, len(names) * factors.size, name, f)
-            varied = copy.deepcopy(rotor)
-            varied["parameters"][name]["value"] *= f
-            onset, depth, where = _instability(rpm_sweep(varied, rpm, label_rpm=label_rpm))
+            varied = {**values, name: values[name] * f}
+            onset, depth, where = _instability(rpm_sweep(rpm, label_rpm=label_rpm, rotor=varied))
             out["onset"][i, j], out["depth"][i, j], out["where"][i, j] = float(onset), float(depth), float(where)
     dims = ("parameter", "factor")
     return xr.Dataset(
@@ -160,8 +169,10 @@ def baseline_sensitivity(rotor: dict, rpm, factors, label_rpm=500.0) -> xr.Datas
     )
 
 
-def claims(sweep: xr.Dataset, baseline: xr.Dataset, thesis_claims: pd.DataFrame) -> pd.DataFrame:
-    """The S3 rows of the thesis claims from the sweep and baseline datasets."""
+def claims(sweep: xr.Dataset, baseline: xr.Dataset, thesis_claims) -> pd.DataFrame:
+    """The S3 rows of the thesis claims from the sweep and baseline datasets (``thesis_claims``: the
+    claims CSV path or frame, :func:`rotorabs.claims.load_thesis_claims`)."""
+    thesis_claims = load_thesis_claims(thesis_claims)
     table = stability_table(sweep, baseline)
     rows = []
     _, base_rpm, _ = _least_stable(baseline)

@@ -25,7 +25,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from rotorabs.claims import claim_row, not_covered_row, study_table, thesis_value
+from rotorabs.claims import claim_row, load_thesis_claims, not_covered_row, study_table, thesis_value
 from rotorabs.datasets import variable
 from rotorabs.models import chordwise_absorber, radial_absorber_offset
 from rotorabs.studies.grid import labelled_coordinate, parameter_grid
@@ -170,14 +170,16 @@ def ceiling_mass_ratio(lag_damping: xr.DataArray, zeta_a: float) -> float:
     return float(reached["alpha_m"].min()) if reached.size else float("nan")
 
 
-def claims(comparison_ds: xr.Dataset, thesis_claims: pd.DataFrame,
+def claims(comparison_ds: xr.Dataset, thesis_claims,
            sensitivity_ds: xr.Dataset | None = None) -> pd.DataFrame:
     """The S4 rows of the thesis claims computed from a :func:`comparison` dataset.
 
     All maxima are over the dataset's ``alpha_f`` range; lag damping in
     percent of critical. ``sensitivity_ds`` (optional, :func:`sensitivity`)
-    adds to the chordwise-maximum notes the values with a hinge offset.
+    adds to the chordwise-maximum notes the values with a hinge offset. ``thesis_claims``: the
+    claims CSV path or frame (:func:`rotorabs.claims.load_thesis_claims`).
     """
+    thesis_claims = load_thesis_claims(thesis_claims)
     lag = 100.0 * comparison_ds["damping_ratio"].sel(mode="lag")
     stroke_r = comparison_ds["absorber_per_lag"]
     stroke_c = comparison_ds["chordwise_per_lag_chord"]

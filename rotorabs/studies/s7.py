@@ -7,8 +7,8 @@ damper ``c_a`` dissipates
 
 with ``omega = Omega`` (1/rev forcing, one cycle = one revolution).
 
-How the inputs are obtained (BO-105-type rotor, Table C-2, via
-:func:`rotorabs.rotors.load`): uniform blade of mass per length ``m`` from the
+How the inputs are obtained (BO-105-type rotor, Table C-2, by default the package rotor
+``bo105``; ``rotor`` takes any :func:`rotorabs.rotors.load` argument): uniform blade of mass per length ``m`` from the
 hub to ``R`` (blade mass ``m R``, ``I_b = m R^3 / 3``), absorber mass
 ``m_a = alpha_m m R``; damper ``c_a = 2 zeta_a m_a omega_a`` with
 ``omega_a = alpha_f nu_zeta Omega`` (the Chapter-2 definitions); absorber
@@ -33,7 +33,7 @@ import xarray as xr
 from scipy.integrate import solve_ivp
 
 from rotorabs import rotors
-from rotorabs.claims import claim_row, study_table, thesis_value
+from rotorabs.claims import claim_row, load_thesis_claims, study_table, thesis_value
 from rotorabs.datasets import variable
 from rotorabs.models import nonlinear_spring as ns
 from rotorabs.models import rigid_blade_radial
@@ -98,7 +98,7 @@ def energy(rotor="bo105", a=0.7, alpha_m=0.05, zeta_a=0.3, alpha_f=1.0, nu_zeta=
            power_frequency_hz=THESIS_FREQUENCY_HZ, n_revolutions=30, n_per_rev=400) -> xr.Dataset:
     """Section 7.2.3: energy per cycle and power for one absorber, closed form and time integration.
 
-    Plain parameters: ``rotor`` file name, absorber ``a``, ``alpha_m``,
+    Plain parameters: ``rotor`` (package rotor name, rotor file path or Rotor), absorber ``a``, ``alpha_m``,
     ``zeta_a``, ``alpha_f``; ``nu_zeta`` (/rev) of the 2-dof model; lag
     amplitude (deg); ``power_frequency_hz`` (the thesis' 6.6 Hz) for the
     quoted power; time-integration length and resolution.
@@ -179,8 +179,10 @@ def power_map(a, zeta_a, alpha_m, alpha_f, rotor="bo105", nu_zeta=0.7, lag_ampli
     return ds
 
 
-def claims(energy_ds: xr.Dataset, thesis_claims: pd.DataFrame) -> pd.DataFrame:
-    """The S7 rows of the thesis claims from the :func:`energy` dataset."""
+def claims(energy_ds: xr.Dataset, thesis_claims) -> pd.DataFrame:
+    """The S7 rows of the thesis claims from the :func:`energy` dataset (``thesis_claims``: the claims
+    CSV path or frame)."""
+    thesis_claims = load_thesis_claims(thesis_claims)
     e = float(energy_ds["energy_per_cycle"])
     alt = float(energy_ds["energy_per_cycle_c_at_1rev"])
     sim = float(energy_ds["energy_per_cycle_simulated"])

@@ -1,4 +1,9 @@
-"""Rotor data from ``config/rotors/<name>.yaml`` (sources on every value).
+"""Rotor data files (sources on every value): the package rotors and user rotor files.
+
+The package rotors ``afdd``, ``bo105`` and ``hart1`` are YAML files shipped in this package
+(``rotorabs/rotors/<name>.yaml``, read through :mod:`importlib.resources`, so they are found
+after any install); :func:`path` gives a package rotor's file, :data:`NAMES` lists them. A user
+rotor file is any YAML file of the same layout (schema ``config/schema/rotor.schema.yaml``).
 
 A rotor file holds ``name``, ``description``, ``parameters`` (each
 ``{value, units, source}``), ``tables`` (each ``{source, columns, units, rows}``,
@@ -13,6 +18,7 @@ nondimensionalisation: lengths by R, mass per length by m0, stiffness by
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -20,10 +26,10 @@ import yaml
 
 from rotorabs.models.blade.beam import Section
 
-__all__ = ["ROTOR_DIR", "Parameter", "Table", "Rotor", "load", "BladeData", "blade_section"]
+__all__ = ["NAMES", "Parameter", "Table", "Rotor", "path", "load", "BladeData", "blade_section"]
 
-ROTOR_DIR = Path(__file__).resolve().parents[1] / "config" / "rotors"
-"""Default folder of the rotor files."""
+NAMES = ("afdd", "bo105", "hart1")
+"""The package rotors (thesis Tables C-1, C-2/C-3, C-4...C-7)."""
 
 
 @dataclass(frozen=True)
@@ -63,13 +69,43 @@ class Rotor:
         """The value of parameter ``name``."""
         return self.parameters[name].value
 
+    def values(self) -> dict:
+        """``{name: value}`` of every parameter (the plain form the ground-resonance model reads)."""
+        return {k: p.value for k, p in self.parameters.items()}
 
-def load(name_or_path):
-    """Load a rotor by name (``"bo105"``, ``"hart1"`` in :data:`ROTOR_DIR`) or by file path."""
-    path = Path(name_or_path)
-    if not path.suffix:
-        path = ROTOR_DIR / f"{name_or_path}.yaml"
-    raw = yaml.safe_load(path.read_text())
+
+def path(name: str) -> Path:
+    """File path of the package rotor ``name`` (one of :data:`NAMES`), e.g. for a workflow input."""
+    if name not in NAMES:
+        raise ValueError(f"no package rotor {name!r}; package rotors: {', '.join(NAMES)} (or give a file path)")
+    with resources.as_file(resources.files(__package__) / f"{name}.yaml") as file:
+        return Path(file)
+
+
+def load(rotor) -> Rotor:
+    """A :class:`Rotor` from a package rotor name (``"bo105"``), a rotor YAML file (``str`` or
+    :class:`~pathlib.Path`, e.g. a user rotor file), the mapping of a rotor file, or a
+    :class:`Rotor` (returned unchanged).
+
+    A string naming no file is a package rotor name (:data:`NAMES`); anything else must be an
+    existing file.
+    """
+    if isinstance(rotor, Rotor):
+        return rotor
+    if isinstance(rotor, dict):
+        return _from_mapping(rotor)
+    if isinstance(rotor, str) and rotor in NAMES:
+        text = (resources.files(__package__) / f"{rotor}.yaml").read_text()
+    else:
+        file = Path(rotor)
+        if not file.is_file():
+            raise FileNotFoundError(f"rotor {rotor!r} is neither a package rotor ({', '.join(NAMES)}) nor a file")
+        text = file.read_text()
+    return _from_mapping(yaml.safe_load(text))
+
+
+def _from_mapping(raw: dict) -> Rotor:
+    """The :class:`Rotor` of a rotor file's mapping."""
     params = {k: Parameter(v["value"], v["units"], v["source"]) for k, v in raw["parameters"].items()}
     tables = {}
     for k, t in (raw.get("tables") or {}).items():

@@ -1,13 +1,15 @@
 """S6: fluid-elastic absorber (Eq. 6.2), piecewise nonlinear spring (Eqs. 6.3-6.5), Euler spring (Eq. 6.6)."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 import scipy.linalg
+import scipy.optimize
 
-from rotorabs import linear
+from rotorabs import linear, rotors
 from rotorabs.claims import load_thesis_claims
 from rotorabs.derivations import fluid_elastic as fe_derivation
-from rotorabs.figures import chapter6
 from rotorabs.models import euler_spring as euler
 from rotorabs.models import fluid_elastic as fe
 from rotorabs.models import nonlinear_spring as ns
@@ -75,17 +77,62 @@ def nonlinear():
     return s6.nonlinear_spring(t_end=8.0, t_impulse=5.0, n_out=3201)
 
 
-def test_static_displacements(nonlinear):
-    R = float(nonlinear["radius"])
-    assert float(nonlinear["static_displacement"].sel(case="piecewise")) / R == pytest.approx(0.017, rel=1e-9)
-    assert float(nonlinear["static_displacement"].sel(case="constant_tuned")) == pytest.approx(
-        0.3 * R / 0.49, rel=1e-12)
-    # before the impulse the simulation oscillates about the closed-form equilibrium (the kink);
-    # the bilinear start-up transient decays slowly, and its mean sits outboard (soft side)
+# Table C-2 (BO-105 type): mass per length, radius, rotor speed; Section 6.2.1: a, alpha_m, nu_zeta
+M_BLADE, RADIUS, OMEGA = 0.135, 16.2, 40.12
+A_ABS, ALPHA_M, NU_ZETA = 0.3, 0.05, 0.7
+
+
+def test_static_equilibrium_closed_form(nonlinear):
+    """Static balance of the absorber, ``F_s(x) = m_a Omega^2 (a R + x)``, solved by hand and by root finding."""
+    m_a = ALPHA_M * M_BLADE * RADIUS
+    w2 = m_a * OMEGA**2
+    x_s = 0.017 * RADIUS
+    k_s = w2 * (A_ABS * RADIUS + x_s) / x_s  # Eq. 6.4
+    k_d = m_a * ((NU_ZETA * OMEGA) ** 2 + OMEGA**2)  # Eq. 6.5
+    got = nonlinear["static_displacement"]
+    # thesis spring: on the stiff branch k_s x = w2 (a R + x) gives x = w2 a R / (k_s - w2), the kink itself
+    assert float(got.sel(case="piecewise")) == pytest.approx(w2 * A_ABS * RADIUS / (k_s - w2), rel=1e-12)
+    # kink inboard (0.9 x_s): the stiff branch would need x_s > kink, so the balance is on the tuned branch
+    x_k = 0.9 * x_s
+    x_tuned = (w2 * A_ABS * RADIUS - (k_s - k_d) * x_k) / (k_d - w2)
+    assert x_tuned > x_k
+    assert float(got.sel(case="piecewise_inboard_kink")) == pytest.approx(x_tuned, rel=1e-12)
+    spring = ns.PiecewiseSpring(k_s, k_d, x_k)
+    root = scipy.optimize.brentq(lambda x: float(spring.force(x)) - w2 * (A_ABS * RADIUS + x), 0.0, RADIUS,
+                                 xtol=1e-14)
+    assert root == pytest.approx(x_tuned, rel=1e-10)
+    # constant tuned spring: x = a R / nu_zeta^2 (alpha_f = 1), the thesis' 9.9 ft to its printed digit
+    assert float(got.sel(case="constant_tuned")) == pytest.approx(A_ABS * RADIUS / NU_ZETA**2, rel=1e-12)
+    assert abs(float(got.sel(case="constant_tuned")) - 9.9) <= 0.05
+
+
+def test_simulation_settles_at_the_static_equilibrium(nonlinear):
+    """Before the impulse the simulated start-up from rest sits at the closed-form equilibrium."""
+    static, settled = nonlinear["static_displacement"], nonlinear["settled_displacement"]
+    # linear about the equilibrium (tuned branch): the transient (zeta_a = 0.3) has decayed by 4 s
+    for case in ("piecewise_inboard_kink", "constant_tuned"):
+        assert float(settled.sel(case=case)) == pytest.approx(float(static.sel(case=case)), rel=1e-4)
+    # thesis spring: the bilinear transient about the kink decays slowly; it brackets the kink
     t = nonlinear["time"].values
     x = nonlinear["absorber"].sel(case="piecewise").values[(t > 4.0) & (t < 5.0)]
-    assert x.min() < 0.017 * R < x.max()
-    assert abs(x.mean() - 0.017 * R) < 0.05 * 0.017 * R
+    x_s = float(static.sel(case="piecewise"))
+    assert x.min() < x_s < x.max()
+    assert abs(float(settled.sel(case="piecewise")) - x_s) < 0.05 * x_s
+
+
+def test_rotor_argument_is_used():
+    """A loaded Rotor in place of the name: half the rotor speed quarters both stiffnesses (Eqs. 6.4, 6.5)."""
+    base = rotors.load("bo105")
+    slow = dataclasses.replace(base, parameters={**base.parameters, "rotor_speed": dataclasses.replace(
+        base.parameters["rotor_speed"], value=0.5 * OMEGA)})
+    kw = dict(t_end=1.0, t_impulse=0.5, n_out=201)
+    ref, got = s6.nonlinear_spring(**kw), s6.nonlinear_spring(rotor=slow, **kw)
+    for k in ("k_static", "k_dynamic"):
+        assert float(got[k]) == pytest.approx(0.25 * float(ref[k]), rel=1e-12)
+    # the static displacements do not depend on the rotor speed
+    np.testing.assert_allclose(got["static_displacement"], ref["static_displacement"], rtol=1e-12)
+    e_ref, e_got = s6.euler_spring(rpm_fraction=[1.0]), s6.euler_spring(rotor=slow, rpm_fraction=[1.0])
+    assert float(e_got["k_tuned"]) == pytest.approx(0.25 * float(e_ref["k_tuned"]), rel=1e-12)
 
 
 def test_spring_matches_eqs_6_4_6_5(nonlinear):
@@ -159,17 +206,22 @@ def test_euler_spinup():
     assert np.isnan(float(ds["alpha_f"].sel(design="euler_variable_length", rpm_fraction=0.5)))
 
 
-def test_claims_and_figures(nonlinear, tmp_path):
+def test_claims(nonlinear):
     fluid = s6.fluid_elastic([0.3, 0.5, 0.7], 0.3, 0.05, 1.0, s6.default_mu_t(31), s6.default_G(50))
     table = s6.claims(fluid, nonlinear, load_thesis_claims("data/thesis_claims.csv"))
     assert list(table["id"]) == ["S6.fluid_elastic.max_damping", "S6.nonlinear_spring.lag_damping",
                                  "S6.nonlinear_spring.static", "S6.constant_spring.static"]
     by = table.set_index("id")
-    assert by.loc["S6.nonlinear_spring.static", "status"] == "reproduced"
-    assert by.loc["S6.constant_spring.static", "status"] == "reproduced"
-    datasets = {"fluid_elastic": fluid, "nonlinear_spring": nonlinear,
-                "euler_spring": s6.euler_spring(rpm_fraction=np.linspace(0.5, 1.1, 13))}
-    for number in chapter6.FIGURES:
-        fig = chapter6.draw(datasets, number)
-        assert fig.axes
-        fig.savefig(tmp_path / f"{number}.png")
+    # Eq. 6.4 defines the spring by the static displacement: an input, never scored as reproduced
+    static = by.loc["S6.nonlinear_spring.static"]
+    assert static["status"] == "not covered" and static["computed_value"] == ""
+    assert "input" in static["note"]
+    # constant tuned spring: a R / nu_zeta^2 by hand, within the claims tolerance of the thesis' 9.9 ft
+    const = by.loc["S6.constant_spring.static"]
+    assert float(const["computed_value"]) == pytest.approx(A_ABS * RADIUS / NU_ZETA**2, rel=1e-3)
+    assert abs(A_ABS * RADIUS / NU_ZETA**2 - 9.9) <= float(const["tolerance"])
+    assert const["status"] == "reproduced"
+    # the log-decrement row carries the simulated value
+    lag = by.loc["S6.nonlinear_spring.lag_damping"]
+    want = 100 * float(nonlinear["log_decrement_damping"].sel(case="piecewise"))
+    assert float(lag["computed_value"]) == pytest.approx(want, rel=1e-3)

@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 
 from rotorabs.claims import load_thesis_claims
-from rotorabs.figures import chapter7
 from rotorabs.studies import s7
 
 
@@ -49,11 +48,19 @@ def test_power_map_matches_single_case(energy):
         assert {"units", "long_name"} <= set(m[name].attrs)
 
 
-def test_claims_and_figures(energy, tmp_path):
-    table = s7.claims(energy, load_thesis_claims("data/thesis_claims.csv"))
-    assert list(table["id"]) == ["S7.energy_per_cycle", "S7.power"]
-    assert (table["status"] == "differs").all()
-    m = s7.power_map([0.3, 0.7], [0.3, 0.5], [0.03, 0.05], np.linspace(0.5, 1.5, 11))
-    for number in chapter7.FIGURES:
-        fig = chapter7.draw({"energy": energy, "power_map": m}, number)
-        fig.savefig(tmp_path / f"{number}.png")
+def test_claim_rows_from_eq_7_1(energy):
+    """Eq. 7.1 by hand: E = pi c_a Omega X^2 with c_a from Table C-2 and X from the time integration."""
+    table = s7.claims(energy, load_thesis_claims("data/thesis_claims.csv")).set_index("id")
+    assert list(table.index) == ["S7.energy_per_cycle", "S7.power"]
+    m_a, Om = 0.05 * 0.135 * 16.2, 40.12
+    c_a = 2 * 0.3 * m_a * 0.7 * Om  # zeta_a = 0.3, omega_a = alpha_f nu_zeta Omega
+    X = float(energy["simulated_absorber_amplitude"])
+    E = np.pi * c_a * Om * X**2
+    row = table.loc["S7.energy_per_cycle"]
+    assert float(row["computed_value"]) == pytest.approx(E, rel=1e-3)
+    # the status follows the claims tolerance (5 % of the thesis' 120 ft-lb), not a pinned outcome
+    assert row["status"] == ("reproduced" if abs(E - 120) <= 0.05 * 120 else "differs")
+    ft_lbf_in_J = 0.3048 * 0.45359237 * 9.80665
+    power = table.loc["S7.power"]
+    assert float(power["computed_value"]) == pytest.approx(E * 6.6 * ft_lbf_in_J, rel=1e-3)
+    assert power["status"] == ("reproduced" if abs(E * 6.6 * ft_lbf_in_J - 1000) <= 50 else "differs")

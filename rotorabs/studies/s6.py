@@ -25,7 +25,7 @@ import pandas as pd
 import xarray as xr
 
 from rotorabs import linear, rotors
-from rotorabs.claims import claim_row, not_covered_row, study_table, thesis_value
+from rotorabs.claims import claim_row, load_thesis_claims, not_covered_row, study_table, thesis_value
 from rotorabs.datasets import variable
 from rotorabs.models import euler_spring as euler
 from rotorabs.models import fluid_elastic as fe
@@ -351,9 +351,11 @@ def euler_spring(rotor="bo105", a=0.3, alpha_m=0.05, zeta_a=0.3, nu_zeta=0.7, rp
 
 # --------------------------------------------------------------------------- claims
 
-def claims(fluid: xr.Dataset, nonlinear: xr.Dataset, thesis_claims: pd.DataFrame,
+def claims(fluid: xr.Dataset, nonlinear: xr.Dataset, thesis_claims,
            static_limit=STATIC_LIMIT, mu_t_max=MU_T_MAX) -> pd.DataFrame:
-    """The S6 rows of the thesis claims from the :func:`fluid_elastic` and :func:`nonlinear_spring` datasets."""
+    """The S6 rows of the thesis claims from the :func:`fluid_elastic` and :func:`nonlinear_spring` datasets
+    (``thesis_claims``: the claims CSV path or frame)."""
+    thesis_claims = load_thesis_claims(thesis_claims)
     rows = []
     best = fluid_elastic_best(fluid, static_limit, mu_t_max)
     at = ", ".join(f"{k} = {v:.4g}" for k, v in best["at"].items())

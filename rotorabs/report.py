@@ -12,17 +12,22 @@ from __future__ import annotations
 import base64
 import html
 import importlib
-import io
 import re
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import xarray as xr
 
-from rotorabs.claims import COLUMNS, NOT_COVERED
-from rotorabs.models.rigid_blade_radial import static_offset
+from rotorabs import rotors as rotor_files
+from rotorabs.claims import COLUMNS, NOT_COVERED, load_thesis_claims
+from rotorabs.datasets import open_dataset, write_text
 
 STATUSES = ("reproduced", "differs", NOT_COVERED)
+ROTORS = ("bo105", "afdd", "hart1")
+"""Rotor names :func:`build` needs in ``rotors`` (the inconsistency statements and evidence)."""
+DATASETS = ("s6_nonlinear_spring", "s3_baseline", "s5_table_5-5")
+"""Dataset names :func:`build` needs in ``datasets`` (the inconsistency evidence)."""
 _ORDER = {c: i for i, c in enumerate("123456789ABCDE")}
 
 
@@ -66,40 +71,80 @@ def summary(card: pd.DataFrame) -> pd.DataFrame:
     return table
 
 
-def inconsistencies(afdd: dict, hart1: dict, thesis_claims: pd.DataFrame) -> list[dict]:
-    """The known inconsistencies of the thesis, each with the evidence computed here."""
-    def value(rotor, name):
-        return rotor["parameters"][name]["value"]
+def _rotor_value(rotor, name: str) -> str:
+    """Parameter ``name`` of a :class:`rotorabs.rotors.Rotor` with its units, e.g. ``16.2 ft`` (``7.37``
+    for units ``1``)."""
+    p = rotor.parameters[name]
+    return f"{p.value:g}" if p.units == "1" else f"{p.value:g} {p.units}"
 
-    radius_bo105 = 16.2  # ft, Table C-2
-    x = [float(static_offset(a, 1.0, 0.7)) * radius_bo105 for a in (0.3, 0.5, 0.7)]
-    span = value(afdd, "radius") - value(afdd, "hinge_offset")
-    uniform_inertia = value(afdd, "blade_mass") * span**2 / 3
-    structural = next(t for t in hart1["tables"].values() if "mass_kg_per_m" in t["columns"])
-    rows = np.asarray(structural["rows"], dtype=float)
-    r = rows[:, structural["columns"].index("r_over_R")] * value(hart1, "radius")
-    mass = rows[:, structural["columns"].index("mass_kg_per_m")]
-    integral = float(np.sum(0.5 * (mass[1:] + mass[:-1]) * np.diff(r)))
-    lag_55 = thesis_claims.set_index("id").loc["S5.table5-5.lag1", "quantity"]
-    rcas_55 = re.search(r"RCAS ([\d.]+)", lag_55).group(1)
+
+def _claims_with(thesis_claims: pd.DataFrame, prefix: str) -> pd.DataFrame:
+    return thesis_claims[thesis_claims["id"].str.startswith(prefix)]
+
+
+def _pending(study: str, variable: str, dataset: str) -> str:
+    return f"not computed yet: study {study} is to add `{variable}` to {dataset}"
+
+
+def _scalar(ds: xr.Dataset, variable: str) -> str:
+    """A scalar variable of ``ds`` with its units attribute, e.g. ``0.0367 kg m2``."""
+    return f"{float(ds[variable]):.4g} {ds[variable].attrs['units']}"
+
+
+def _rcas_lag1(tables: list[dict], number: str) -> str:
+    """The RCAS first lag frequency of the report table ``number`` (its ``rcas_hz`` column)."""
+    frame = pd.read_csv(next(t["csv"] for t in tables if t["number"] == number)).set_index("mode")
+    hz = frame.loc["lag1", "rcas_hz"]
+    return "not quoted in the thesis claims" if pd.isna(hz) else f"{hz:g} Hz"
+
+
+def inconsistencies(rotors: dict, datasets: dict, tables: list[dict], thesis_claims: pd.DataFrame) -> list[dict]:
+    """The known inconsistencies of the thesis, each with the evidence the studies computed.
+
+    Every number comes from the rotor files (``rotors``: name -> :class:`rotorabs.rotors.Rotor`, see
+    :data:`ROTORS`), the study datasets (``datasets``: name -> :class:`xarray.Dataset`, see
+    :data:`DATASETS`), the report tables (``tables``: dicts with ``number`` and ``csv``; Tables 5-5
+    and E-1 give the RCAS frequencies) and the thesis claims. Evidence that no study computes yet
+    says which study is to add which variable.
+    """
+    bo105, afdd, hart1 = (rotors[name] for name in ROTORS)
+    radius = bo105.parameters["radius"]
+    spring = datasets["s6_nonlinear_spring"]
+    static = spring["static_displacement"].sel(case="constant_tuned")
+    if static.attrs["units"] != radius.units:
+        raise ValueError(f"static displacement in {static.attrs['units']}, rotor radius in {radius.units}")
+    positions = []
+    for a, x in zip(np.atleast_1d(static["a"].values), np.atleast_1d(static.values)):
+        tip = "past the tip" if (a * radius.value + x) > radius.value else "on the blade"
+        positions.append(f"{x:.1f} {radius.units} at a = {a:g} ({tip})")
+    prefix = "S5.constant_spring_static."
+    quoted = _claims_with(thesis_claims, prefix)
+    chapter_6 = thesis_claims.set_index("id").loc["S6.constant_spring.static"]
+    c1 = datasets["s3_baseline"]
+    c5 = datasets["s5_table_5-5"]
     return [
         {"where": "Section 5.8.1.2 vs Chapter 6",
-         "statement": "constant-spring static deflections of about 5, 8.2 and 11.5 ft for a = 0.3, 0.5, 0.7",
-         "evidence": "static balance with the tuned spring, x = a / (alpha_f nu_zeta)^2 at nu_zeta = 0.7: "
-                     + ", ".join(f"{v:.1f} ft" for v in x)
-                     + f" (R = {radius_bo105} ft); 9.9 ft at a = 0.3 is the value Chapter 6 quotes, the other two "
-                       "lie past the tip"},
+         "statement": "constant-spring static deflections of about "
+                      + ", ".join(f"{c.thesis_value} {c.unit} for {c.id.removeprefix(prefix)}"
+                                  for c in quoted.itertuples()),
+         "evidence": "static balance with the constant tuned spring (S6, nu_zeta = "
+                     f"{float(spring['nu_zeta']):g}): " + "; ".join(positions)
+                     + f" of R = {_rotor_value(bo105, 'radius')} (rotor file {bo105.name}); Chapter 6 quotes "
+                       f"{chapter_6['thesis_value']} {chapter_6['unit']}"},
         {"where": "Table C-1",
-         "statement": f"blade mass {value(afdd, 'blade_mass') * 1e3:.0f} g and flap inertia "
-                      f"{value(afdd, 'flap_inertia') * 1e3:.1f} g m^2",
-         "evidence": f"a uniform blade of that mass from e to R has {uniform_inertia * 1e3:.1f} g m^2; the Lock "
-                     "number 7.37 is consistent with the tabulated inertia"},
+         "statement": f"blade mass {_rotor_value(afdd, 'blade_mass')}, flap inertia "
+                      f"{_rotor_value(afdd, 'flap_inertia')}, Lock number {_rotor_value(afdd, 'lock_number')}",
+         "evidence": ("a uniform blade of that mass from e to R has a flap inertia of "
+                      + _scalar(c1, "uniform_blade_flap_inertia")) if "uniform_blade_flap_inertia" in c1
+         else _pending("S3", "uniform_blade_flap_inertia", "s3_baseline")},
         {"where": "Tables C-4, C-5",
-         "statement": f"HART I blade mass {value(hart1, 'blade_mass'):.2f} kg",
-         "evidence": f"the integral of the Table C-5 mass distribution from r = 0 to R is {integral:.2f} kg"},
+         "statement": f"HART I blade mass {_rotor_value(hart1, 'blade_mass')}",
+         "evidence": ("the integral of the Table C-5 mass distribution from r = 0 to R is "
+                      + _scalar(c5, "blade_mass_integral")) if "blade_mass_integral" in c5
+         else _pending("S5", "blade_mass_integral", "s5_table_5-5")},
         {"where": "Tables 5-5, E-1",
          "statement": "RCAS first lag frequency",
-         "evidence": f"{rcas_55} Hz in Table 5-5, 10.27 Hz in Table E-1"},
+         "evidence": f"{_rcas_lag1(tables, '5-5')} in Table 5-5, {_rcas_lag1(tables, 'E-1')} in Table E-1"},
     ]
 
 
@@ -116,14 +161,13 @@ def _figure_caption(module, number: str, captions: pd.DataFrame) -> tuple[str, s
     return title, params
 
 
-def _image(path: Path) -> str:
-    """The figure as an embedded PNG, reduced to a 256-colour palette (plots lose nothing visible,
-    the page shrinks about fivefold)."""
-    from PIL import Image
+def _image(path) -> str:
+    """The figure's PNG file embedded as it is (a data URI: the page needs no other file).
 
-    buffer = io.BytesIO()
-    Image.open(path).convert("RGB").quantize(256, method=Image.Quantize.FASTOCTREE).save(buffer, "PNG", optimize=True)
-    data = base64.b64encode(buffer.getvalue()).decode()
+    The page's size is the sum of the PNGs (base64 adds a third): the figure stage writes them
+    at report size.
+    """
+    data = base64.b64encode(Path(path).read_bytes()).decode()
     return f'<img alt="{html.escape(Path(path).name)}" src="data:image/png;base64,{data}">'
 
 
@@ -191,3 +235,36 @@ def render(figures: list[dict], tables: list[dict], card: pd.DataFrame, captions
                      f"<td>{html.escape(p['evidence'])}</td></tr>" for p in problems) + "</table>")
     parts.append("</body></html>")
     return "\n".join(parts)
+
+
+def build(figures: list[dict], tables: list[dict], claims: dict, thesis_claims, captions, rotors: dict,
+          datasets: dict, html_path, csv_path) -> pd.DataFrame:
+    """Write the report page to ``html_path`` and the claims scorecard to ``csv_path``; return the scorecard.
+
+    figures : dicts ``{number, module, png, dataset, context}`` as :func:`render` takes them; ``png`` a
+        file the page embeds as it is.
+    tables : dicts ``{number, caption, csv, dataset}``; Tables ``5-5`` and ``E-1`` must be among them
+        (their ``rcas_hz`` column is inconsistency evidence).
+    claims : study name -> its claims table (CSV path or DataFrame, columns of
+        :data:`rotorabs.claims.COLUMNS`).
+    thesis_claims : the thesis claims (CSV path or DataFrame, :func:`rotorabs.claims.load_thesis_claims`).
+    captions : the thesis captions (CSV path or DataFrame with ``kind, number, caption``).
+    rotors : rotor name -> rotor file path, its mapping or a :class:`rotorabs.rotors.Rotor`, for every
+        name of :data:`ROTORS`.
+    datasets : dataset name -> netCDF path or :class:`xarray.Dataset`, for every name of :data:`DATASETS`.
+
+    Reads nothing it is not given; a missing rotor or dataset name raises ``KeyError``.
+    """
+    from rotorabs import __version__
+
+    missing = [n for n in ROTORS if n not in rotors] + [n for n in DATASETS if n not in datasets]
+    if missing:
+        raise KeyError(f"report inputs missing: {', '.join(missing)}")
+    thesis = load_thesis_claims(thesis_claims)
+    card = scorecard({s: c if isinstance(c, pd.DataFrame) else pd.read_csv(c) for s, c in claims.items()}, thesis)
+    loaded = {n: d if isinstance(d, xr.Dataset) else open_dataset(d) for n, d in datasets.items() if n in DATASETS}
+    problems = inconsistencies({n: rotor_files.load(rotors[n]) for n in ROTORS}, loaded, tables, thesis)
+    frame = captions if isinstance(captions, pd.DataFrame) else pd.read_csv(captions)
+    write_text(card.to_csv(index=False), csv_path)
+    write_text(render(figures, tables, card, frame, problems, __version__), html_path)
+    return card

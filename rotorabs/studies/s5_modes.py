@@ -11,7 +11,9 @@ mass) at the same collective; the blade mass is reduced by ``1 - alpha_m`` so th
 plus absorber keep the baseline mass; the absorber's static offset (2.5 % R, from its
 static spring) enters its tension share and constant load (thesis Section 5.5.1).
 ``collective_deg=None`` uses the rotor's ``collective_eigen`` (the baseline trim
-collective, an assumption recorded in the rotor file).
+collective, an assumption recorded in the rotor file). A ``rotor`` parameter is a package rotor
+name (the default: the rotor of the thesis table), a rotor file path or a
+:class:`rotorabs.rotors.Rotor`.
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ import xarray as xr
 from scipy.optimize import brentq
 
 from rotorabs import rotors
-from rotorabs.claims import claim_row, not_covered_row, study_table, thesis_value
+from rotorabs.claims import claim_row, load_thesis_claims, thesis_value
 from rotorabs.datasets import finalize, variable
 from rotorabs.models import rigid_blade_radial
 from rotorabs.models.blade import absorber, beam, modes
@@ -46,16 +48,8 @@ __all__ = [
     "table_5_6_frame",
     "table_e_1_frame",
     "root_offset_frame",
-    "claims",
-    "claims_se",
-    "PART_2_NOTE",
+    "claim_rows",
 ]
-
-PART_2_NOTE = "S5 part 2 (aeroelastic response, trim, loads) not implemented yet"
-"""Note of the S5 claims that need the aeroelastic response, trim or loads."""
-
-SE_AXIAL_NOTE = ("SE forced response (tip force F1 + F2 sin psi, root loads by three methods) "
-                 "not implemented yet")
 
 STATIC_OFFSET = 0.025
 """Absorber static offset x_s / R under the centrifugal load (thesis Section 5.5.1)."""
@@ -77,9 +71,9 @@ def _baseline(section, collective, precone, n_elements, directions=beam.DIRECTIO
     return bare, modes.analyse(bare)
 
 
-def bo105_first_lag_frequency(n_elements=6, collective_deg=None):
+def bo105_first_lag_frequency(n_elements=6, collective_deg=None, rotor="bo105"):
     """First rotating lag frequency (/rev) of the BO-105-type baseline blade (Tables C-2, C-3)."""
-    data, coll = _blade("bo105", collective_deg)
+    data, coll = _blade(rotor, collective_deg)
     _, md = _baseline(data.section, coll, data.precone, n_elements)
     return float(md.take("lag")[0][..., 0])
 
@@ -88,13 +82,13 @@ def _config(**kw):
     return {k: (list(np.atleast_1d(v).tolist()) if np.ndim(v) else v) for k, v in kw.items()}
 
 
-def table_5_5(n_elements=20, collective_deg=None):
+def table_5_5(n_elements=20, collective_deg=None, rotor="hart1"):
     """HART I baseline frequencies of the first three lag and flap modes (thesis Table 5-5).
 
     Returns a Dataset with coordinate ``mode`` (lag1, flap1, flap2, lag2, flap3, lag3) and
     ``frequency_hz``, ``frequency_per_rev``.
     """
-    data, coll = _blade("hart1", collective_deg)
+    data, coll = _blade(rotor, collective_deg)
     _, md = _baseline(data.section, coll, data.precone, n_elements)
     lag = md.take("lag", 3)[0]
     flap = md.take("flap", 3)[0]
@@ -116,9 +110,11 @@ def lag_damping(rotor, a, zeta_a, alpha_m, alpha_f=1.0, n_elements=6,
 
     Returns a Dataset on dims ``(a, zeta_a, alpha_m)`` with ``lag_damping`` (% critical),
     ``lag_frequency`` and ``absorber_frequency`` (/rev), ``absorber_damping`` (%),
-    ``stiffness_ratio`` (static / dynamic spring) and the scalar ``nu_lag`` (/rev), the
-    baseline first lag frequency to which the absorber is tuned.
+    ``stiffness_ratio`` (static / dynamic spring) and the scalars ``nu_lag`` (/rev), the
+    baseline first lag frequency to which the absorber is tuned, and ``radius`` (the rotor's
+    length unit).
     """
+    rotor = rotors.load(rotor)
     data, coll = _blade(rotor, collective_deg)
     _, base = _baseline(data.section, coll, data.precone, n_elements)
     nu = base.take("lag")[0][..., 0]
@@ -139,19 +135,21 @@ def lag_damping(rotor, a, zeta_a, alpha_m, alpha_f=1.0, n_elements=6,
          "absorber_damping": variable(100 * z_abs[..., 0], dims, "percent", "absorber mode damping ratio"),
          "absorber_frequency": variable(f_abs[..., 0], dims, "1", "absorber mode frequency (/rev)"),
          "stiffness_ratio": variable(ratio, dims, "1", "absorber static / dynamic spring stiffness"),
-         "nu_lag": variable(nu, (), "1", "baseline first rotating lag frequency (/rev)")},
+         "nu_lag": variable(nu, (), "1", "baseline first rotating lag frequency (/rev)"),
+         "radius": variable(data.radius, (), rotor.parameters["radius"].units, "rotor radius R")},
         coords={"a": variable(a_, ("a",), "1", "absorber radial station / R"),
                 "zeta_a": variable(z_, ("zeta_a",), "1", "absorber damping ratio"),
                 "alpha_m": variable(m_, ("alpha_m",), "1", "absorber mass / blade mass")},
     )
-    return ds, dict(rotor=rotor, alpha_f=alpha_f, n_elements=n_elements,
+    return ds, dict(rotor=rotor.name, alpha_f=alpha_f, n_elements=n_elements,
                     static_offset=static_offset, collective_deg=float(np.degrees(coll)))
 
 
 def table_5_3_elastic(a=(0.3, 0.5, 0.7), zeta_a=(0.3, 0.5, 0.7), alpha_m=(0.01, 0.03, 0.05),
-                      n_elements=6, static_offset=STATIC_OFFSET, collective_deg=None):
-    """BO-105-type elastic-blade lag damping at ``alpha_f = 1`` (thesis Table 5-3, elastic column)."""
-    ds, cfg = lag_damping("bo105", a, zeta_a, alpha_m, 1.0, n_elements, static_offset,
+                      n_elements=6, static_offset=STATIC_OFFSET, collective_deg=None, rotor="bo105"):
+    """BO-105-type elastic-blade lag damping at ``alpha_f = 1`` (thesis Table 5-3, elastic column):
+    the :func:`lag_damping` dataset."""
+    ds, cfg = lag_damping(rotor, a, zeta_a, alpha_m, 1.0, n_elements, static_offset,
                           collective_deg)
     return finalize(ds, title="BO-105-type elastic blade lag damping (thesis Table 5-3)",
                     study="s5", config=_config(a=a, zeta_a=zeta_a, alpha_m=alpha_m, **cfg),
@@ -159,22 +157,31 @@ def table_5_3_elastic(a=(0.3, 0.5, 0.7), zeta_a=(0.3, 0.5, 0.7), alpha_m=(0.01, 
 
 
 def table_5_6(alpha_m=(0.01, 0.03, 0.05), a=0.5, zeta_a=0.3, n_elements=20,
-              static_offset=STATIC_OFFSET, collective_deg=None):
-    """HART I elastic-blade lag damping at ``alpha_f = 1`` (thesis Table 5-6, elastic column)."""
-    ds, cfg = lag_damping("hart1", a, zeta_a, alpha_m, 1.0, n_elements, static_offset,
+              static_offset=STATIC_OFFSET, collective_deg=None, rotor="hart1"):
+    """HART I elastic-blade lag damping at ``alpha_f = 1`` (thesis Table 5-6, elastic column).
+
+    The :func:`lag_damping` dataset plus ``rigid_lag_damping`` (% critical, same dims): the
+    two-dof rigid blade (thesis Eq. 2.16) at ``nu_zeta`` = the computed first lag frequency
+    ``nu_lag`` (the thesis' rigid column is not in the claims list).
+    """
+    ds, cfg = lag_damping(rotor, a, zeta_a, alpha_m, 1.0, n_elements, static_offset,
                           collective_deg)
+    grid = np.meshgrid(ds["a"].values, ds["zeta_a"].values, ds["alpha_m"].values, indexing="ij")
+    rigid = _rigid_damping(*grid, float(ds["nu_lag"]))
+    ds["rigid_lag_damping"] = variable(rigid, ("a", "zeta_a", "alpha_m"), "percent",
+                                       "lag mode damping ratio, two-dof rigid blade at nu_zeta = nu_lag")
     return finalize(ds, title="HART I elastic blade lag damping (thesis Table 5-6)", study="s5",
                     config=_config(a=a, zeta_a=zeta_a, alpha_m=alpha_m, **cfg),
                     references=REFERENCES)
 
 
-def table_e_1(n_elements=20):
+def table_e_1(n_elements=20, rotor="hart1"):
     """HART I lag-only first three lag frequencies (thesis Table E-1).
 
     The in-plane beam of thesis Appendix E (Eq. E.20): lag dofs only, stiffness EI_lag
     (no pitch or pretwist), same mass, tension and softening as the coupled blade.
     """
-    data, _ = _blade("hart1", 0.0)
+    data, _ = _blade(rotor, 0.0)
     section = beam.Section(data.section.x, data.section.mass, data.section.ei_flap,
                            data.section.ei_lag, np.zeros_like(data.section.twist))
     _, md = _baseline(section, 0.0, 0.0, n_elements, directions=("lag",))
@@ -189,15 +196,16 @@ def table_e_1(n_elements=20):
                     config=_config(n_elements=n_elements), references=REFERENCES)
 
 
-def fig_5_5(n_points=101, n_elements=20):
-    """First lag mode shapes (thesis Fig. 5-5): uniform hingeless (BO-105-type), HART I, rigid.
+def fig_5_5(n_points=101, n_elements=20, uniform_rotor="bo105", hart1_rotor="hart1"):
+    """First lag mode shapes (thesis Fig. 5-5): uniform hingeless (BO-105-type, ``uniform_rotor``),
+    HART I (``hart1_rotor``), rigid.
 
     Deflection ``v / v_tip`` on dims ``(blade, x)``; the rigid blade (hub-centre hinge) is
     ``x``.
     """
     x = np.linspace(0.0, 1.0, n_points)
     shapes = []
-    for rotor in ("bo105", "hart1"):
+    for rotor in (uniform_rotor, hart1_rotor):
         data, coll = _blade(rotor, None)
         bare, md = _baseline(data.section, coll, data.precone, n_elements)
         v = modes.shape(bare, md.take("lag")[2], x)[:, 0]
@@ -285,6 +293,7 @@ def root_offset_sensitivity(root_offsets, a=(0.3, 0.5, 0.7), zeta_a=(0.3, 0.5, 0
     frequency reached by a stiffer blade instead of a root offset separates the effect of
     the tuning frequency from that of the mode shape).
     """
+    rotor = rotors.load(rotor)
     data, coll = _blade(rotor, collective_deg)
     data = rotors.BladeData(_scaled_lag(data.section, ei_lag_scale), data.m0, data.omega,
                             data.radius, data.collective, data.precone)
@@ -329,7 +338,7 @@ def root_offset_sensitivity(root_offsets, a=(0.3, 0.5, 0.7), zeta_a=(0.3, 0.5, 0
     return finalize(ds, title="BO-105-type elastic blade: sensitivity to the structural root station",
                     study="s5",
                     config=_config(root_offsets=root_offsets, a=a, zeta_a=zeta_a, alpha_m=alpha_m,
-                                   nu_target=nu_target, rotor=rotor, n_elements=n_elements,
+                                   nu_target=nu_target, rotor=rotor.name, n_elements=n_elements,
                                    static_offset=static_offset,
                                    collective_deg=float(np.degrees(coll)),
                                    ei_lag_scale=ei_lag_scale),
@@ -345,6 +354,7 @@ _CASE = re.compile(r"a=([\d.]+)\.zeta_a=([\d.]+)\.alpha_m=([\d.]+)$")
 
 def _claims_with(thesis_claims, prefix):
     """Claims whose id starts with ``prefix``, thesis order, with the thesis value as float."""
+    thesis_claims = load_thesis_claims(thesis_claims)
     rows = thesis_claims[thesis_claims["id"].str.startswith(prefix)].copy()
     rows["thesis"] = rows["thesis_value"].astype(float)
     return rows.reset_index(drop=True)
@@ -374,7 +384,7 @@ def table_5_5_frame(table_5_5, thesis_claims):
 
     Columns ``mode, thesis_hz, rcas_hz, computed_hz, difference_hz`` (computed - thesis),
     ``difference_percent``, ``computed_per_rev``. Thesis and RCAS values come from the claims
-    (``S5.table5-5.<mode>``).
+    (``S5.table5-5.<mode>``); ``thesis_claims`` the claims CSV path or frame.
     """
     out = _frequency_frame(table_5_5, thesis_claims, "S5.table5-5.")
     out["computed_per_rev"] = np.round(table_5_5["frequency_per_rev"].sel(mode=list(out["mode"])).values, 4)
@@ -401,8 +411,9 @@ def table_5_3_elastic_frame(elastic, rigid, thesis_claims):
     (:func:`rotorabs.studies.s2.table_5_3_study`, computed at the ``justified`` nu_zeta).
     Columns ``a, zeta_a, alpha_m, thesis_elastic_percent, computed_elastic_percent,
     difference_elastic_points, ratio_elastic, thesis_rigid_percent, computed_rigid_percent,
-    difference_rigid_points``; thesis values from the claims.
+    difference_rigid_points``; thesis values from the claims (CSV path or frame).
     """
+    thesis_claims = load_thesis_claims(thesis_claims)
     rows = _claims_with(thesis_claims, "S5.table5-3.elastic.")
     a, z, m = _cases(rows)
     computed = _at_cases(elastic["lag_damping"], a, z, m)
@@ -437,9 +448,8 @@ def table_5_6_frame(table_5_6, thesis_claims):
     """Table 5-6: HART I lag damping, a = 0.5, zeta_a = 0.3, alpha_f = 1.
 
     Columns ``alpha_m, thesis_elastic_percent, computed_elastic_percent,
-    difference_elastic_points`` and ``computed_rigid_percent``: the two-dof rigid blade
-    (thesis Eq. 2.16) at ``nu_zeta`` = the computed HART I first lag frequency (the thesis'
-    rigid column is not in the claims list).
+    difference_elastic_points``, ``computed_rigid_percent`` (the dataset's
+    ``rigid_lag_damping``, :func:`table_5_6`) and ``nu_zeta_rigid``.
     """
     rows = _claims_with(thesis_claims, "S5.table5-6.elastic.")
     m = rows["id"].str.extract(r"alpha_m=([\d.]+)$")[0].astype(float).to_numpy()
@@ -453,7 +463,8 @@ def table_5_6_frame(table_5_6, thesis_claims):
         "thesis_elastic_percent": thesis,
         "computed_elastic_percent": np.round(computed, 2),
         "difference_elastic_points": np.round(computed - thesis, 2),
-        "computed_rigid_percent": np.round(_rigid_damping(a, z, m, nu), 2),
+        "computed_rigid_percent": np.round(_at_cases(table_5_6["rigid_lag_damping"], np.full_like(m, a),
+                                                     np.full_like(m, z), m), 2),
         "nu_zeta_rigid": np.round(nu, 4),
     })
 
@@ -488,10 +499,12 @@ def _table_5_3_note(ratio):
             "docs/models/elastic_blade.md)")
 
 
-def claims(table_5_5, table_5_3_elastic, table_5_6, thesis_claims):
-    """The S5 claims: Table 5-5 frequencies, Table 5-3 elastic column, Table 5-6 elastic column,
-    static/dynamic stiffness ratios, the constant-spring static deflection; everything needing
-    the aeroelastic response, trim or loads is ``not covered`` (:data:`PART_2_NOTE`)."""
+def claim_rows(table_5_5, table_5_3_elastic, table_5_6, thesis_claims) -> list[dict]:
+    """The S5 claim rows of the structure and modes, for :func:`rotorabs.studies.s5_claims.claims`:
+    Table 5-5 frequencies, Table 5-3 elastic column, Table 5-6 elastic column, the static/dynamic
+    stiffness ratios and the constant-spring static deflection (the radius from the
+    ``table_5_3_elastic`` dataset). ``thesis_claims``: the claims CSV path or frame."""
+    thesis_claims = load_thesis_claims(thesis_claims)
     rows = []
     ids = set(thesis_claims["id"])
     for mode in table_5_5["mode"].values:
@@ -533,7 +546,7 @@ def claims(table_5_5, table_5_3_elastic, table_5_6, thesis_claims):
                                    "BO-105-type cases; tolerance half a unit of the printed digit"))
     cid = "S5.constant_spring_static.a=0.3"
     if cid in ids:
-        radius = float(rotors.load("bo105").value("radius"))
+        radius = float(table_5_3_elastic["radius"])
         x = 0.3 / nu**2 * radius
         rows.append(claim_row(cid, thesis_value(thesis_claims, cid), x, "ft",
                               note=f"static balance (k_a - m_a Omega^2) x = m_a a Omega^2 with the "
@@ -541,35 +554,4 @@ def claims(table_5_5, table_5_3_elastic, table_5_6, thesis_claims):
                                    f"nu_L1); {0.3 / 0.7**2 * radius:.1f} ft at nu = 0.7; the "
                                    "thesis text's 5 ft is inconsistent with this balance (known "
                                    "inconsistency, study matrix)"))
-    covered = {r["id"] for r in rows}
-    expected = thesis_claims.loc[thesis_claims["study"] == "S5", "id"]
-    rows += [not_covered_row(thesis_claims, cid, PART_2_NOTE) for cid in expected
-             if cid not in covered]
-    return study_table(rows, thesis_claims, "S5")
-
-
-def claims_se(table_e_1, thesis_claims, a=0.5, static_offset=STATIC_OFFSET):
-    """The SE claims: Table E-1 lag frequencies and the static/dynamic stiffness ratio
-    ``(a + x_s) / x_s / (1 + nu_L1^2)`` (``a = 0.5``, ``x_s = 0.025``, nu_L1 the lag-only first
-    frequency in /rev, alpha_f = 1); the forced-response claims are ``not covered``."""
-    rows = []
-    ids = set(thesis_claims["id"])
-    for mode in table_e_1["mode"].values:
-        cid = f"SE.tableE-1.{mode}"
-        if cid in ids:
-            rows.append(claim_row(cid, thesis_value(thesis_claims, cid),
-                                  float(table_e_1["frequency_hz"].sel(mode=mode)), "Hz",
-                                  note="lag-only HART I beam (Eq. E.20), no pitch, "
-                                       f"{int(table_e_1['n_elements'])} elements"))
-    nu = float(table_e_1["frequency_per_rev"].sel(mode="lag1"))
-    ratio = (a + static_offset) / static_offset / (1.0 + nu**2)
-    cid = "SE.stiffness_ratio"
-    if cid in ids:
-        rows.append(claim_row(cid, thesis_value(thesis_claims, cid), ratio, "1",
-                              note=f"a = {a}, x_s = {static_offset} R, alpha_f = 1 at the lag-only "
-                                   f"nu_L1 = {nu:.4f} /rev; thesis 'about 15'"))
-    covered = {r["id"] for r in rows}
-    expected = thesis_claims.loc[thesis_claims["study"] == "SE", "id"]
-    rows += [not_covered_row(thesis_claims, cid, SE_AXIAL_NOTE) for cid in expected
-             if cid not in covered]
-    return study_table(rows, thesis_claims, "SE")
+    return rows

@@ -14,12 +14,17 @@ advancing side, Z up).
 * :func:`bo105_baseline_trim`, :func:`hart1_baseline_trim`: baseline propulsive trim (Tables
   5-2, 5-4); :func:`bo105_absorber_sweep`, :func:`hart1_absorber_sweep`: the absorber cases at
   the baseline controls and orientation (thesis Section 5.8.1), with the baseline.
-* :func:`merge_sweeps`: the slices of a sweep computed as separate jobs (e.g. one per absorber
-  station) combined into the dataset of one sweep over all of them.
 * :func:`waterbed_frf`: Appendix D, frequency response of the blade with and without the
   absorber.
 * Tables: :func:`table_5_2_frame`, :func:`table_5_4_frame`, :func:`percentages_frame`, and the
-  claims :func:`claims_part2`.
+  claim rows :func:`claim_rows` (the S5 claims table is :func:`rotorabs.studies.s5_claims.claims`).
+
+Rotors: ``rotor`` is a package rotor name (default: the rotor of the function's name), a rotor
+file path or a :class:`rotorabs.rotors.Rotor`. The HART I rotor has no airfoil data or fuselage
+of its own: ``reference_rotor`` (default the BO-105-type rotor) lends its airfoil (Table C-2) and,
+for the trim, the fuselage fractions of its radius and disk area (thesis Section 5.8). Loads are
+converted to lbf and ft lbf from the rotor's units (``ft`` rotors are in slug-ft-s already, ``m``
+rotors SI).
 
 The absorber is tuned (``alpha_f = 1``) to the baseline blade's first rotating lag frequency
 at the structural collective of the rotor file, has a 2.5 % R static offset (static spring)
@@ -29,7 +34,6 @@ centrifugal load is carried by the static spring (dynamic response about the off
 
 from __future__ import annotations
 
-import json
 import logging
 import time
 from dataclasses import replace
@@ -39,19 +43,16 @@ import pandas as pd
 import xarray as xr
 
 from rotorabs import rotors
-from rotorabs.claims import claim_row, thesis_value
+from rotorabs.claims import claim_row, load_thesis_claims, thesis_value
 from rotorabs.datasets import complex_parts, finalize, variable
 from rotorabs.models.blade import absorber, aero, beam, harmonic_balance, inflow, loads, modes, trim
 from rotorabs.studies.s5_modes import STATIC_OFFSET
 
 __all__ = ["TABLE_5_2", "TABLE_5_4", "HART1_WEIGHT_N", "COMPONENTS", "bo105_baseline_trim",
            "hart1_baseline_trim", "bo105_absorber_sweep", "hart1_absorber_sweep", "waterbed_frf",
-           "merge_sweeps", "table_5_2_frame", "table_5_4_frame", "percentages_frame", "claims_part2",
-           "response"]
+           "table_5_2_frame", "table_5_4_frame", "percentages_frame", "claim_rows", "response"]
 
 LOG = logging.getLogger("rotorabs.job")
-SWEEP_DIMS = ("a", "zeta_a", "alpha_m")
-"""Case dimensions of the absorber sweeps (``alpha_m = 0`` the baseline)."""
 
 TABLE_5_2 = {"theta_75": 9.7, "theta_1c": 2.0, "theta_1s": -7.9, "alpha_s": 4.7, "phi_s": -2.7,
              "theta_tr": 3.4}
@@ -95,26 +96,31 @@ SPANWISE = ("drag_shear", "vertical_shear", "radial_shear")
 # --------------------------------------------------------------------------- rotor set-up
 
 class _Setup:
-    """One rotor: blade data, aerodynamics, vehicle, unit scales and the baseline lag frequency."""
+    """One rotor: blade data, aerodynamics, vehicle, unit scales and the baseline lag frequency.
 
-    def __init__(self, name, n_elements, n_modes):
-        self.name = name
-        self.rotor = rotors.load(name)
+    ``reference`` None: the rotor's own aerodynamics (Table C-2 layout); else the rotor's Lock
+    number, solidity, blade count and root cut-out with the airfoil of ``reference``."""
+
+    def __init__(self, rotor, n_elements, n_modes, reference=None):
+        self.rotor = rotors.load(rotor)
+        self.name = self.rotor.name
         self.data = rotors.blade_section(self.rotor)
         self.n_elements, self.n_modes = int(n_elements), int(n_modes)
         p = self.rotor.value
         d = self.data
-        if name == "bo105":
+        if reference is None:
             self.params = aero.AeroParameters.from_rotor(self.rotor)
-            self.vehicle = None  # set by the caller (flat plate)
-            self.force = d.m0 * d.omega**2 * d.radius**2  # lbf
-            self.moment = self.force * d.radius  # ft lbf
         else:
-            bo = aero.AeroParameters.from_rotor(rotors.load("bo105"))
-            self.params = aero.AeroParameters(bo.airfoil, float(p("lock_number")), float(p("solidity")),
+            ref = aero.AeroParameters.from_rotor(rotors.load(reference))
+            self.params = aero.AeroParameters(ref.airfoil, float(p("lock_number")), float(p("solidity")),
                                               int(p("n_blades")), float(p("root_cutout")) / d.radius)
-            self.force = d.m0 * d.omega**2 * d.radius**2 / LBF
-            self.moment = d.m0 * d.omega**2 * d.radius**3 / FT_LBF
+        self.vehicle = None  # set by the trim functions
+        units = self.rotor.parameters["radius"].units
+        if units not in ("ft", "m"):
+            raise ValueError(f"rotor radius in {units!r}: ft (slug-ft-s) or m (SI) expected")
+        si = units == "m"
+        self.force = d.m0 * d.omega**2 * d.radius**2 / (LBF if si else 1.0)  # lbf
+        self.moment = d.m0 * d.omega**2 * d.radius**3 / (FT_LBF if si else 1.0)  # ft lbf
         # lbf per rotor coefficient unit, consistent with loads.hub_coefficient (m0 / (rho pi R^2)
         # = sigma / (N_b F)); differs from rho pi R^2 (Omega R)^2 with the rounded solidity
         self.disk = self.force * self.params.n_blades * self.params.factor / self.params.solidity
@@ -142,9 +148,10 @@ def _bo105_vehicle(setup, flat_plate):
     return trim.Vehicle.from_rotor(setup.rotor, flat_plate=flat_plate)
 
 
-def _hart1_vehicle(setup, flat_plate, weight_n):
-    """Notional HART I fuselage: the BO-105 fractions of radius and disk area (thesis 5.8)."""
-    bo = trim.Vehicle.from_rotor(rotors.load("bo105"), flat_plate=flat_plate)
+def _hart1_vehicle(setup, flat_plate, weight_n, reference):
+    """Notional HART I fuselage: the fractions of radius and disk area of the ``reference`` rotor's
+    vehicle (BO-105, thesis 5.8)."""
+    bo = trim.Vehicle.from_rotor(rotors.load(reference), flat_plate=flat_plate)
     return replace(bo, weight=weight_n / LBF / setup.disk, thrust_unknown=True)
 
 
@@ -152,7 +159,7 @@ def _hart1_vehicle(setup, flat_plate, weight_n):
 
 def _trim_dataset(setup, t, mu, names, thesis, units, title, cfg):
     vals = np.degrees(t.values)
-    if setup.name != "bo105":
+    if setup.vehicle.thrust_unknown:
         vals[5] = t.values[5] * setup.disk  # C_Ttr -> lbf
     ds = xr.Dataset(
         {"computed": variable(vals, "quantity", "deg or lbf (see unit)", "trim value, this model"),
@@ -178,14 +185,15 @@ def _trim_dataset(setup, t, mu, names, thesis, units, title, cfg):
     return finalize(ds, title=title, study="s5", config=cfg, references=REFERENCES)
 
 
-def bo105_baseline_trim(mu=0.35, n_elements=6, n_modes=8, n_harmonics=5, flat_plate=trim.FLAT_PLATE_AREA):
+def bo105_baseline_trim(mu=0.35, n_elements=6, n_modes=8, n_harmonics=5, flat_plate=trim.FLAT_PLATE_AREA,
+                        rotor="bo105"):
     """Baseline BO-105-type propulsive trim against thesis Table 5-2.
 
     Dataset with coordinate ``quantity`` (the six unknowns), ``computed`` and ``thesis`` (deg),
     the residuals over ``equation``, ``iterations``, and the flight state (``mu_inf``,
     ``induced_inflow``) that :func:`bo105_absorber_sweep` reads.
     """
-    setup = _Setup("bo105", n_elements, n_modes)
+    setup = _Setup(rotor, n_elements, n_modes)
     setup.vehicle = _bo105_vehicle(setup, flat_plate)
     t = trim.trim(setup.baseline, setup.vehicle, mu, n_harmonics=n_harmonics)
     names = list(trim.UNKNOWNS)
@@ -196,15 +204,15 @@ def bo105_baseline_trim(mu=0.35, n_elements=6, n_modes=8, n_harmonics=5, flat_pl
 
 
 def hart1_baseline_trim(mu=0.35, n_elements=20, n_modes=8, n_harmonics=5, flat_plate=trim.FLAT_PLATE_AREA,
-                        weight_n=HART1_WEIGHT_N):
+                        weight_n=HART1_WEIGHT_N, rotor="hart1", reference_rotor="bo105"):
     """Baseline HART I propulsive trim with the tail-rotor thrust as sixth unknown (Table 5-4).
 
     Notional fuselage: the BO-105 fractions of radius and disk area (thesis Section 5.8),
-    weight ``weight_n`` (N, :data:`HART1_WEIGHT_N`), airfoil of Table C-2, root cut-out
-    ``r_a / R`` of Table C-4. Same layout as :func:`bo105_baseline_trim`, ``T_tr`` in lbf.
+    weight ``weight_n`` (N, :data:`HART1_WEIGHT_N`), airfoil of Table C-2 (``reference_rotor``),
+    root cut-out ``r_a / R`` of Table C-4. Same layout as :func:`bo105_baseline_trim`, ``T_tr`` in lbf.
     """
-    setup = _Setup("hart1", n_elements, n_modes)
-    setup.vehicle = _hart1_vehicle(setup, flat_plate, weight_n)
+    setup = _Setup(rotor, n_elements, n_modes, reference=reference_rotor)
+    setup.vehicle = _hart1_vehicle(setup, flat_plate, weight_n, reference_rotor)
     t = trim.trim(setup.baseline, setup.vehicle, mu, n_harmonics=n_harmonics)
     names = list(trim.UNKNOWNS[:5]) + ["T_tr"]
     cfg = {"mu": mu, "n_elements": n_elements, "n_modes": n_modes, "n_harmonics": n_harmonics,
@@ -326,91 +334,11 @@ def _sweep(setup, trim_ds, a, zeta_a, alpha_m, n_harmonics, n_psi, n_r, title):
                     for q, v, u in zip(trim_ds["quantity"].values, trim_ds["computed"].values,
                                        trim_ds["unit"].values)})
     LOG.info("%d cases (%s) in %.1f s", n_cases, setup.name, time.perf_counter() - start)
-    ds.attrs["sweep_config"] = json.dumps(_plain(cfg), sort_keys=True)
     return finalize(ds, title=title, study="s5", config=cfg, references=REFERENCES)
 
 
-def _plain(value):
-    """JSON-ready copy of a configuration (numpy scalars to Python floats)."""
-    if isinstance(value, dict):
-        return {k: _plain(v) for k, v in value.items()}
-    if isinstance(value, list | tuple | np.ndarray):
-        return [_plain(v) for v in value]
-    if isinstance(value, np.generic):
-        return value.item()
-    return value
-
-
-def merge_sweeps(**slices):
-    """Combine slices of an absorber sweep into the dataset of one sweep over all their cases.
-
-    ``slices`` : datasets of :func:`bo105_absorber_sweep` or :func:`hart1_absorber_sweep`, passed as
-    keyword arguments under any names (e.g. one per absorber station, ``a=0.3``, ``a=0.5``, ...),
-    computed with the same trim and settings. Every slice carries the baseline (``alpha_m = 0``) for
-    its ``(a, zeta_a)``: the baseline is one computation, identical in every slice, and appears once
-    per ``(a, zeta_a)`` as in a single sweep. Cases present in several slices must agree (else
-    ``ValueError``), the slices must cover the full ``a x zeta_a x alpha_m`` grid, and everything
-    without a case dimension (``psi``, ``r``, the trim held, the unit scales, ``nu_lag``) must be the
-    same. The case coordinates of the result are sorted ascending (the default grids are), so the
-    result equals (allclose) one sweep over the union of the slices' cases; its configuration
-    (``sweep_config``, ``config_hash``) is that sweep's.
-    """
-    if not slices:
-        raise TypeError("merge_sweeps() needs at least one slice")
-    names, items = list(slices), list(slices.values())
-    first = items[0]
-
-    def swept(da):
-        return any(d in da.dims for d in SWEEP_DIMS)
-
-    for name, ds in zip(names, items):
-        if set(ds.data_vars) != set(first.data_vars):
-            raise ValueError(f"slice {name!r} has other variables than slice {names[0]!r}")
-        for c in ds.coords:
-            if c not in SWEEP_DIMS and not np.array_equal(ds[c].values, first[c].values):
-                raise ValueError(f"slice {name!r}: coordinate {c!r} differs from slice {names[0]!r}")
-        for v, da in ds.data_vars.items():
-            if not swept(da) and not np.allclose(da.values, first[v].values, rtol=1e-12, atol=0.0,
-                                                 equal_nan=True):
-                raise ValueError(f"slice {name!r}: {v!r} differs from slice {names[0]!r} (another trim or "
-                                 "settings)")
-    union = {d: np.unique(np.concatenate([np.asarray(ds[d].values, dtype=float) for ds in items]))
-             for d in SWEEP_DIMS}
-    out = first.reindex(union)
-    arrays = {v: np.array(da.values) for v, da in out.data_vars.items() if swept(da)}
-    covered = np.zeros(tuple(len(union[d]) for d in SWEEP_DIMS), bool)
-    for ds in items:
-        idx = {d: np.searchsorted(union[d], np.asarray(ds[d].values, dtype=float)) for d in SWEEP_DIMS}
-        covered[np.ix_(*(idx[d] for d in SWEEP_DIMS))] = True
-        for v, arr in arrays.items():
-            dims = out[v].dims
-            new = ds[v].transpose(*dims).values
-            sel = np.ix_(*(idx[d] if d in SWEEP_DIMS else np.arange(n) for d, n in zip(dims, arr.shape)))
-            old = arr[sel]
-            both = ~np.isnan(old) & ~np.isnan(new)
-            scale = float(np.abs(new[both]).max()) if both.any() else 0.0
-            if not np.allclose(old[both], new[both], rtol=1e-9, atol=1e-12 * scale):
-                raise ValueError(f"slices disagree on {v!r} of a case they share (the baseline?): computed "
-                                 "with another trim or settings")
-            arr[sel] = new
-    out = out.assign({v: out[v].copy(data=arr) for v, arr in arrays.items()})
-    if not covered.all():
-        missing = [tuple(float(union[d][i]) for d, i in zip(SWEEP_DIMS, k)) for k in np.argwhere(~covered)]
-        raise ValueError(f"the slices do not cover the full a x zeta_a x alpha_m grid; missing {missing[:5]}")
-    cfg = json.loads(first.attrs["sweep_config"]) if "sweep_config" in first.attrs else {}
-    for name, ds in zip(names, items):
-        other = json.loads(ds.attrs.get("sweep_config", "{}"))
-        diff = {k for k in set(cfg) | set(other) if k not in SWEEP_DIMS and cfg.get(k) != other.get(k)}
-        if diff:
-            raise ValueError(f"slice {name!r} computed with other settings: {sorted(diff)}")
-    cfg.update({d: [float(v) for v in union[d] if d != "alpha_m" or v > 0] for d in SWEEP_DIMS})
-    out.attrs = {"sweep_config": json.dumps(_plain(cfg), sort_keys=True)}
-    return finalize(out, title=first.attrs.get("title", "S5 absorber sweep"), study=first.attrs.get("study", "s5"),
-                    config=cfg, references=REFERENCES)
-
-
 def bo105_absorber_sweep(a=(0.3, 0.5, 0.7), zeta_a=(0.3, 0.5, 0.7), alpha_m=(0.01, 0.03, 0.05), *, trim,
-                         n_elements=6, n_modes=8, n_harmonics=5, n_psi=72, n_r=41):
+                         n_elements=6, n_modes=8, n_harmonics=5, n_psi=72, n_r=41, rotor="bo105"):
     """BO-105-type absorber cases at the baseline trim of ``trim`` (a :func:`bo105_baseline_trim`
     dataset, the workflow input) with the baseline as ``alpha_m = 0``.
 
@@ -421,15 +349,17 @@ def bo105_absorber_sweep(a=(0.3, 0.5, 0.7), zeta_a=(0.3, 0.5, 0.7), alpha_m=(0.0
     component)`` (steady and 4/rev amplitude); ``stiffness_ratio`` over ``(a, zeta_a, alpha_m)``.
     One harmonic balance per case (the strip aerodynamics is single-case), about 0.1 s each (27 cases + baseline: 3 s).
     """
-    return _sweep(_Setup("bo105", n_elements, n_modes), trim, a, zeta_a, alpha_m, n_harmonics, n_psi, n_r,
+    return _sweep(_Setup(rotor, n_elements, n_modes), trim, a, zeta_a, alpha_m, n_harmonics, n_psi, n_r,
                   "S5 BO-105-type absorber sweep: response, blade and hub loads (Figs 5-6...5-113)")
 
 
 def hart1_absorber_sweep(a=0.5, zeta_a=0.3, alpha_m=(0.01, 0.03, 0.05), *, trim, n_elements=20, n_modes=8,
-                         n_harmonics=5, n_psi=72, n_r=41):
+                         n_harmonics=5, n_psi=72, n_r=41, rotor="hart1", reference_rotor="bo105"):
     """HART I absorber cases (``a = 0.5``, ``zeta_a = 0.3``) at the baseline trim of ``trim``
-    (a :func:`hart1_baseline_trim` dataset); layout of :func:`bo105_absorber_sweep`."""
-    return _sweep(_Setup("hart1", n_elements, n_modes), trim, a, zeta_a, alpha_m, n_harmonics, n_psi, n_r,
+    (a :func:`hart1_baseline_trim` dataset); layout of :func:`bo105_absorber_sweep`; the airfoil
+    of ``reference_rotor``."""
+    return _sweep(_Setup(rotor, n_elements, n_modes, reference=reference_rotor), trim, a, zeta_a, alpha_m,
+                  n_harmonics, n_psi, n_r,
                   "S5 HART I absorber sweep: response, blade and hub loads (Figs 5-114...5-125)")
 
 
@@ -453,7 +383,7 @@ def _hover_matrices(setup, system):
 
 
 def waterbed_frf(a=0.7, zeta_a=0.3, alpha_m=0.05, frequency_max=25.0, n_frequency=2501, n_fine=801,
-                 fine_max=2.0, n_elements=6, aerodynamics=True):
+                 fine_max=2.0, n_elements=6, aerodynamics=True, rotor="bo105"):
     """Frequency response of the BO-105-type blade with and without the absorber (Appendix D).
 
     A harmonic force ``F e^{i omega psi}`` at the blade tip, in-plane (``input = lag``) or
@@ -468,7 +398,7 @@ def waterbed_frf(a=0.7, zeta_a=0.3, alpha_m=0.05, frequency_max=25.0, n_frequenc
     frequency)`` (units R per ``m0 Omega^2 R^2``, nondimensional), the ``natural_frequency`` and
     ``damping_ratio`` of the lag/flap/absorber modes over ``(alpha_m, mode)``.
     """
-    setup = _Setup("bo105", n_elements, 8)
+    setup = _Setup(rotor, n_elements, 8)
     systems = [setup.system(0.0), setup.system(alpha_m, a, zeta_a)]
     freqs = [np.linspace(0.0, frequency_max, n_frequency), np.linspace(0.0, fine_max, n_fine)]
     mode_names = ["lag1", "flap1", "lag2", "flap2", "absorber"]
@@ -529,6 +459,7 @@ def waterbed_frf(a=0.7, zeta_a=0.3, alpha_m=0.05, frequency_max=25.0, n_frequenc
 # --------------------------------------------------------------------------- tables and claims
 
 def _trim_frame(trim_ds, thesis_claims, prefix):
+    thesis_claims = load_thesis_claims(thesis_claims)
     rows = []
     for q, c, u in zip(trim_ds["quantity"].values, trim_ds["computed"].values, trim_ds["unit"].values):
         cid = f"{prefix}.{q}"
@@ -539,7 +470,7 @@ def _trim_frame(trim_ds, thesis_claims, prefix):
 
 
 def table_5_2_frame(trim, thesis_claims):
-    """Table 5-2: thesis value / computed / difference (deg)."""
+    """Table 5-2: thesis value / computed / difference (deg); ``thesis_claims`` the claims CSV path or frame."""
     return _trim_frame(trim, thesis_claims, "S5.table5-2")
 
 
@@ -668,9 +599,10 @@ def _quantities(bo, hart=None):
     return out
 
 
-def percentages_frame(bo105_sweep, thesis_claims, hart1_sweep=None):
+def percentages_frame(bo105_sweep, hart1_sweep=None):
     """The percentages of thesis Sections 5.8.1.2-5.8.2.2 recomputed in one table: statement,
-    thesis value, computed value, difference, the case where the extreme occurs, the claim id."""
+    thesis value (as stated in the text), computed value, difference, the case where the extreme
+    occurs, the claim id."""
     rows = _quantities(bo105_sweep, hart1_sweep)
     frame = pd.DataFrame(rows)
     frame["computed"] = frame["computed"].round(2)
@@ -710,13 +642,11 @@ _REASONS = {
 }
 
 
-def claims_part2(bo105_trim, bo105_sweep, hart1_trim, hart1_sweep, thesis_claims):
-    """Claim rows for every S5 claim except Table 5-3 elastic, 5-5 and 5-6 (those are in
-    :func:`rotorabs.studies.s5_modes.claims`): Tables 5-2, 5-4, the percentages of Section 5.8, the
-    stiffness ratio and the constant-spring static deflection. Returns a DataFrame with
-    :data:`rotorabs.claims.COLUMNS`."""
-    from rotorabs.claims import COLUMNS
-
+def claim_rows(bo105_trim, bo105_sweep, hart1_trim, hart1_sweep, thesis_claims) -> list[dict]:
+    """The S5 claim rows of the trim, responses and loads, for :func:`rotorabs.studies.s5_claims.claims`:
+    Tables 5-2, 5-4 and the percentages of Section 5.8 (the stiffness ratios are claims of the
+    structure, :func:`rotorabs.studies.s5_modes.claim_rows`). ``thesis_claims``: CSV path or frame."""
+    thesis_claims = load_thesis_claims(thesis_claims)
     rows = []
     ids = set(thesis_claims["id"])
     for ds, prefix, why in ((bo105_trim, "S5.table5-2", "trim"), (hart1_trim, "S5.table5-4", "hart_trim")):
@@ -733,37 +663,26 @@ def claims_part2(bo105_trim, bo105_sweep, hart1_trim, hart1_sweep, thesis_claims
     quantities = _quantities(bo105_sweep, hart1_sweep)
     for qd in quantities:
         cid = qd["claim"]
-        if not cid or cid not in ids:
+        if not cid or cid not in ids or cid.startswith("S5.stiffness_ratio"):
             continue
         unit = thesis_claims.set_index("id").loc[cid, "unit"]
         note = _NOTES.get(cid, qd["thesis_statement"]) + (f" ({qd['case']})" if qd["case"] else "")
-        if cid.startswith("S5.stiffness_ratio"):
-            note = "k_static = m_a (a + x_s) / x_s over the tuned k_dynamic, x_s = 2.5 % R, 27 cases" + (
-                f" ({qd['case']})")
         if qd["kind"] == "upper bound":
             row = _bound_row(cid, thesis_value(thesis_claims, cid), qd["computed"], unit, note)
         else:
             row = claim_row(cid, thesis_value(thesis_claims, cid), qd["computed"], unit, note=note)
-        if row["status"] == "differs" and not cid.startswith("S5.stiffness_ratio"):
+        if row["status"] == "differs":
             row["note"] += "; " + _REASONS["response"]
         rows.append(row)
-    cid = "S5.constant_spring_static.a=0.3"
-    if cid in ids:
-        nu = float(bo105_sweep["nu_lag"])
-        radius = float(rotors.load("bo105").value("radius"))
-        rows.append(claim_row(cid, thesis_value(thesis_claims, cid), 0.3 / nu**2 * radius, "ft",
-                              note=f"static balance with the tuned constant spring: x = a R / nu^2, nu = "
-                                   f"{nu:.4f} /rev; the thesis' 5 ft is inconsistent with this balance "
-                                   "(known inconsistency, study matrix)"))
-    return pd.DataFrame(rows, columns=COLUMNS)
+    return rows
 
 
 # --------------------------------------------------------------------------- earlier API
 
 def response(a=0.7, zeta_a=0.3, alpha_m=0.0, mu=0.35, n_elements=6, n_modes=8, n_harmonics=5, n_psi=72, n_r=21,
-             flat_plate=trim.FLAT_PLATE_AREA):
+             flat_plate=trim.FLAT_PLATE_AREA, rotor="bo105"):
     """Convenience for Python users: trim the BO-105-type baseline, then one absorber case (and the
     baseline) at those controls, i.e. :func:`bo105_absorber_sweep` for a single ``(a, zeta_a, alpha_m)``."""
-    t = bo105_baseline_trim(mu, n_elements, n_modes, n_harmonics, flat_plate)
+    t = bo105_baseline_trim(mu, n_elements, n_modes, n_harmonics, flat_plate, rotor=rotor)
     return bo105_absorber_sweep(a, zeta_a, alpha_m, trim=t, n_elements=n_elements, n_modes=n_modes,
-                                n_harmonics=n_harmonics, n_psi=n_psi, n_r=n_r)
+                                n_harmonics=n_harmonics, n_psi=n_psi, n_r=n_r, rotor=rotor)

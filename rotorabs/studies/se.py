@@ -1,86 +1,51 @@
 """Study SE (thesis Appendix E): the HART I blade in pure lag bending with the radial absorber.
 
-Model (thesis Sections E.1-E.8). The in-plane Hermite beam of
-:func:`rotorabs.models.blade.beam.assemble` with ``directions=("lag",)`` (thesis Eqs.
-E.19, E.20: mass, bending stiffness, centrifugal tension and in-plane softening), HART I
-distributions (``config/rotors/hart1.yaml``, Tables C-5/C-6) without pitch or pretwist,
-cantilevered at r = 0 (as :func:`rotorabs.studies.s5_modes.table_e_1`), with the absorber
-of :mod:`rotorabs.models.blade.absorber` (Eqs. E.21-E.25: mass, Coriolis coupling
-``+/-2 m_a``, softening, spring, damper) at a node. No aerodynamics: a tip force
-``F(psi) = F1 + F2 sin psi`` in the lead direction drives the blade.
+The model and its solvers (harmonic balance, time integration, frequency domain) and the three
+root-load methods are :mod:`rotorabs.models.blade.lag_only`; this module holds the study functions
+(plain parameters -> Dataset) and the SE claims.
 
-Nondimensionalisation (thesis Section E.1.2, UMARC): lengths by ``R``, time by ``1/Omega``
-(``psi = Omega t``, ``( )* = d/dpsi``), mass per length by ``m0 = 3 I_b / R^3`` (Eq. E.1);
-forces by ``m0 Omega^2 R^2``, moments by ``m0 Omega^2 R^3``, frequencies in /rev;
-deflections are stored in metres (``v R``). HART I: ``R = 2 m``, ``Omega = 109 rad/s``.
+:func:`response` (thesis Figs E-4 ... E-14): the HART I distributions (by default the package rotor
+``hart1``, Tables C-5/C-6) without pitch or pretwist, cantilevered at r = 0 (as
+:func:`rotorabs.studies.s5_modes.table_e_1`); deflections are stored in metres (``v R``), loads
+nondimensional (forces by ``m0 Omega^2 R^2``, moments by ``m0 Omega^2 R^3``, ``m0 = 3 I_b / R^3``,
+Eq. E.1); HART I: ``R = 2 m``, ``Omega = 109 rad/s``.
 
-Absorber (thesis Section E.9): ``a = 0.5``, ``zeta_a = 0.3``, ``alpha_m = 0.05``; the
-dynamic spring tunes the absorber to the baseline first lag frequency (``alpha_f = 1``);
-a static spring ``k_static = m_a (a + x_s) / x_s`` holds the centrifugal load at the static
-offset ``x_s = 0.025 R`` (about 15 x the dynamic spring). The absorber's steady
-centrifugal load is carried by the static spring (:func:`harmonic_balance.dynamic_load`),
-so the response ``x`` is the motion about ``x_s`` and the absorber sits at ``a + x_s + x``.
-The absorber mass is *added* to the blade (``keep_mass=False``, default): only this gives
-the thesis' ~6 % root axial-force increase (with the blade mass reduced by ``1 - alpha_m``
-the root centrifugal force changes by +1.4 %); see ``docs/models/lag_only_blade.md``.
+Absorber (thesis Section E.9): ``a = 0.5``, ``zeta_a = 0.3``, ``alpha_m = 0.05``; the dynamic
+spring tunes the absorber (``alpha_f = 1``) to the first lag frequency of Table E-1 (the
+:func:`rotorabs.studies.s5_modes.table_e_1` dataset, an input); a static spring
+``k_static = m_a (a + x_s) / x_s`` holds the centrifugal load at the static offset
+``x_s = 0.025 R`` (about 15 x the dynamic spring), so the absorber sits at ``a + x_s + x``. The
+absorber mass is *added* to the blade (``keep_mass=False``, default): only this gives the thesis'
+~6 % root axial-force increase (with the blade mass reduced by ``1 - alpha_m`` the root
+centrifugal force changes by +1.4 %); see ``docs/models/lag_only_blade.md``.
 
-Response (thesis Section E.5): modal reduction on the undamped modes and harmonic balance
-(:func:`rotorabs.models.blade.harmonic_balance.solve`, the tip force as the external load);
-without aerodynamics the system is linear and time invariant, so
-:func:`frequency_domain` solves the unreduced equations harmonic by harmonic as the
-independent check.
-
-Loads, in the thesis' sign (thesis Eq. E.29 and Figs E-7 ... E-14): the force and moment
-that the inboard part (at the root, the hub) applies to the blade outboard of a station,
-``R = -S`` with ``S`` the load of the outboard part on the inboard one
-(:mod:`rotorabs.models.blade.loads`); so the centrifugal axial force is negative. Three
-methods:
-
-* ``constraint`` (finite-element constraint, Eq. E.29): the root rows of the unconstrained
-  equations, ``R = M_cf q** + C_cf q* + K_cf q - F_c``;
-* ``reaction_force`` (Eq. E.34): per element ``Q = M_e q_e** + C_e q_e* + K_e q_e - F_e``
-  with the unmodified elemental matrices; its inboard-node entries are the loads at that node
-  (the absorber's terms belong to the element whose inboard node is the absorber station);
-* ``force_summation`` (Eqs. E.35-E.39): inertial loads integrated from the station to the tip
-  plus the tip force and the absorber's point load (included at its own station, i.e. the
-  section just inboard of it carries it). Radial ``f_u = m (xi + 2 v*)``, in-plane
-  ``f_v = -m (v** - v)``; absorber ``F_au = m_a (a + x_s + x + 2 v_a* - x**)``,
-  ``F_av = -m_a (v_a** + 2 x* - v_a)``; the foreshortening terms of Eq. E.36 (second order,
-  ``v'^2 ~ 1e-4``) are neglected. The axial force comes only from this method (no axial dof).
-
-The shears agree to round-off when all modes are kept; the lag moments differ by the
-dynamic radial loads (Coriolis ``2 m v*``, absorber dynamic radial force) times the
-deflection, second order.
+:func:`comparison` (thesis Fig E-3): a stiffened uniform blade on a hinge spring against the
+two-dof rigid model of Chapter 2.
 """
 
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 import xarray as xr
 
 from rotorabs import linear, rotors
-from rotorabs.claims import claim_row, study_table, thesis_value
+from rotorabs.claims import claim_row, load_thesis_claims, study_table, thesis_value
 from rotorabs.datasets import finalize, variable
 from rotorabs.models import rigid_blade_radial
-from rotorabs.models.blade import absorber, beam, harmonic_balance, loads, modes
+from rotorabs.models.blade import absorber, beam, modes
+from rotorabs.models.blade.lag_only import (
+    element_reactions,
+    force_summation,
+    frequency_domain,
+    lag_only_blade,
+    root_constraint,
+    solve_response,
+    tip_force_for_response,
+)
 from rotorabs.studies import s5_modes
 
-__all__ = [
-    "CONFIGURATIONS",
-    "METHODS",
-    "LagOnlyBlade",
-    "lag_only_blade",
-    "TipForce",
-    "solve_response",
-    "frequency_domain",
-    "root_constraint",
-    "element_reactions",
-    "force_summation",
-    "tip_force_for_response",
-    "response",
-    "comparison",
-    "claims",
-]
+__all__ = ["CONFIGURATIONS", "METHODS", "STATIC_OFFSET", "response", "comparison", "claims"]
 
 CONFIGURATIONS = ("without_absorber", "with_absorber")
 METHODS = ("force_summation", "reaction_force", "constraint")
@@ -95,264 +60,28 @@ TIP_AMPLITUDE_M = 0.005
 # --------------------------------------------------------------------------------------
 # Model
 # --------------------------------------------------------------------------------------
-
-class LagOnlyBlade:
-    """A lag-only blade system and what the loads need.
-
-    Attributes: ``system`` (BladeSystem), ``section`` (unscaled beam Section), ``scale``
-    (factor on the distributed mass), ``static_offset`` (x_s / R), ``tip`` (constrained
-    index of the tip ``v`` dof), ``tip_full`` (its unconstrained index), ``elements``
-    (elemental ``M, C, K`` of shape ``(n_el, 4, 4)``, absorber terms on the element whose
-    inboard node is the absorber station, the absorber row and column dropped there but
-    kept in ``absorber_element`` ``(k, M5, C5, K5)``).
-    """
-
-    def __init__(self, system, section, scale, static_offset, elements, absorber_element):
-        self.system = system
-        self.section = section
-        self.scale = scale
-        self.static_offset = static_offset
-        b = system.beam
-        self.tip_full = int(b.dof("lag", 0, -1))
-        self.tip = int(np.flatnonzero(b.free == self.tip_full)[0])
-        self.elements = elements
-        self.absorber_element = absorber_element
-
-    @property
-    def n(self):
-        return self.system.M.shape[-1]
-
-    def full(self, q):
-        """Constrained vectors ``(..., n)`` -> unconstrained ``(..., n_full)`` (root dofs zero)."""
-        b = self.system.beam
-        n_blade = len(b.free)
-        out = np.zeros(q.shape[:-1] + (self.system.M_full.shape[-1],))
-        out[..., b.free] = q[..., :n_blade]
-        out[..., b.M_full.shape[-1]:] = q[..., n_blade:]
-        return out
-
-
-def lag_only_blade(section, n_elements=20, a=0.5, zeta_a=0.3, alpha_m=0.05, alpha_f=1.0, nu_lag=None,
-                   static_offset=STATIC_OFFSET, with_absorber=True, keep_mass=False, root="cantilever",
-                   root_spring=0.0, absorber_tension=True):
-    """The lag-only blade (thesis Eqs. E.17-E.25) with or without the absorber.
-
-    ``section`` nondimensional (:class:`beam.Section`); ``nu_lag`` the baseline first lag
-    frequency (/rev) for the tuning (default: computed); the mesh always has a node at ``a``
-    (with and without the absorber, so both share nodes). ``root`` ``"cantilever"`` or
-    ``"hinge"`` with ``root_spring`` in ``m0 Omega^2 R^3`` per rad. ``absorber_tension=False``
-    leaves the absorber's centrifugal force ``m_a (a + x_s)`` out of the beam tension (a
-    diagnostic: thesis Eq. E.20 writes the tension of the blade mass only, which would explain its
-    statement that the absorber raises the static tip deflection; the force summation still
-    carries the absorber's centrifugal force).
-    """
-    nodes = beam.mesh(n_elements, root=section.x[0], stations=[a])
-    springs = (root_spring, 0.0)
-    if nu_lag is None:
-        bare = absorber.attach(beam.assemble(section, nodes, directions=("lag",), root=root,
-                                             root_springs=springs), None)
-        nu_lag = float(modes.analyse(bare).take("lag")[0][0])
-    if with_absorber:
-        blade_mass = section.mass_moment(0, lower=section.x[0])
-        ab = absorber.tuned(a, alpha_m * blade_mass, zeta_a, alpha_f, nu_lag, static_offset)
-        scale = 1.0 - alpha_m if keep_mass else 1.0
-        point = [ab.tension_share()] if absorber_tension else []
-    else:
-        ab, scale, point = None, 1.0, []
-    system = absorber.attach(beam.assemble(section, nodes, directions=("lag",), mass_scale=scale,
-                                           point_forces=point, root=root, root_springs=springs), ab)
-    # elemental matrices: each element assembled alone (tension depends on the station only)
-    pairs = np.stack([nodes[:-1], nodes[1:]], axis=-1)
-    el = beam.assemble(section, pairs, directions=("lag",), mass_scale=scale, point_forces=point)
-    elements = (el.M_full, el.C_full, el.K_full)
-    absorber_element = None
-    if ab is not None:
-        k = int(np.argmin(np.abs(nodes - a)))
-        one = beam.assemble(section, nodes[k:k + 2], directions=("lag",), mass_scale=scale,
-                            point_forces=point)
-        full = absorber.attach(one, ab)
-        absorber_element = (k, full.M_full, full.C_full, full.K_full)
-    return LagOnlyBlade(system, section, scale, static_offset, elements, absorber_element)
-
-
-class TipForce:
-    """Tip force ``F1 + F2 sin psi`` (``m0 Omega^2 R^2``, lead positive) as the external modal load
-    of :mod:`harmonic_balance` (the interface of ``StripAero.modal``: ``loads(p, p*, psi, ...)``
-    returning the generalized load and its Jacobians, here zero)."""
-
-    def __init__(self, phi_tip, f1, f2):
-        self.phi_tip = np.asarray(phi_tip, dtype=float)
-        self.f1, self.f2 = float(f1), float(f2)
-
-    def force(self, psi):
-        return self.f1 + self.f2 * np.sin(psi)
-
-    def loads(self, p, pd, psi, controls=None, flight=None, jacobian=True):
-        Q = self.force(np.asarray(psi, dtype=float))[:, None] * self.phi_tip[None, :]
-        if not jacobian:
-            return Q
-        m = self.phi_tip.size
-        zero = np.zeros((len(Q), m, m))
-        return Q, zero, zero
-
-
-def _problem(blade, f1, f2, n_modes):
-    n_modes = blade.n if n_modes is None else int(n_modes)
-    red = modes.reduce(blade.system, n_modes)
-    load = harmonic_balance.dynamic_load(blade.system)
-    return harmonic_balance.modal_problem(red, TipForce(red.phi[blade.tip], f1, f2), None, None, load), red
-
-
-def solve_response(blade, f1, f2, n_modes=None, n_harmonics=2):
-    """Periodic response by harmonic balance in modal space (thesis Section E.5).
-
-    ``f1, f2`` in ``m0 Omega^2 R^2``; ``n_modes`` undamped modes (default all, so that the
-    three load methods agree to round-off). Returns a :class:`harmonic_balance.Response`
-    (``physical(psi)`` gives the constrained dofs, /R; the absorber dof is its motion about
-    the static offset).
-    """
-    problem, red = _problem(blade, f1, f2, n_modes)
-    return harmonic_balance.solve(problem, red.phi, n_harmonics=n_harmonics)
-
-
-def integrate(blade, f1, f2, revolutions, initial, n_modes=None, points_per_rev=72):
-    """Direct time integration (``scipy.integrate.solve_ivp``) of the same modal equations from the
-    modal state ``initial`` ``[p, p*]`` at ``psi = 0`` (:func:`harmonic_balance.integrate`)."""
-    problem, _ = _problem(blade, f1, f2, n_modes)
-    return harmonic_balance.integrate(problem, revolutions, initial, points_per_rev)
-
-
-def frequency_domain(blade, f1, f2):
-    """The unreduced linear periodic problem solved harmonic by harmonic.
-
-    ``K q_0 = F1 e_tip``, ``(K - M + i C) Q_1 = -i F2 e_tip`` (``F2 sin psi = Re(-i F2 e^{i psi})``),
-    ``q = q_0 + Re(Q_1 e^{i psi})``. Returns a Response with the identity modal matrix.
-    """
-    s = blade.system
-    e = np.zeros(blade.n)
-    e[blade.tip] = 1.0
-    q0 = np.linalg.solve(s.K, f1 * e + harmonic_balance.dynamic_load(s))
-    Q1 = np.linalg.solve(s.K - s.M + 1j * s.C, -1j * f2 * e)
-    coef = np.stack([q0, Q1.real, -Q1.imag])
-    return harmonic_balance.Response(coef, np.eye(blade.n))
-
-
-# --------------------------------------------------------------------------------------
-# Loads
-# --------------------------------------------------------------------------------------
-
-def _states(blade, response, psi):
-    return tuple(blade.full(response.physical(psi, k)) for k in range(3))
-
-
-def root_constraint(blade, response, f1, f2, psi):
-    """Root drag shear and lag moment by the finite-element constraint method (thesis Eq. E.29):
-    ``R = M_cf q** + C_cf q* + K_cf q - F_c`` on the root ``v, v'`` rows (``F_c = 0``: no force on
-    the root node). ``psi`` rad; returns ``(shear, moment)``, ``(n_psi,)`` each, thesis sign."""
-    s = blade.system
-    b = s.beam
-    q, qd, qdd = _states(blade, response, psi)
-    rows = np.array([b.dof("lag", 0, 0), b.dof("lag", 1, 0)])
-    F = np.zeros((len(psi), s.M_full.shape[-1]))
-    F[:, blade.tip_full] = f1 + f2 * np.sin(psi)
-    R = qdd @ s.M_full[rows].T + qd @ s.C_full[rows].T + q @ s.K_full[rows].T - F[:, rows]
-    return R[:, 0], R[:, 1]
-
-
-def element_reactions(blade, response, f1, f2, psi):
-    """Drag shear and lag moment at every node but the tip by the reaction-force method (thesis
-    Eq. E.34): the inboard-node entries of ``Q = M_e q** + C_e q* + K_e q - F_e`` per element.
-
-    Returns ``(shear, moment)`` of shape ``(n_psi, n_nodes - 1)`` at ``blade.system.beam.nodes[:-1]``
-    (thesis sign: the load the inboard part applies to the element).
-    """
-    q, qd, qdd = _states(blade, response, psi)
-    n_el = blade.elements[0].shape[0]
-    idx = 2 * np.arange(n_el)[:, None] + np.arange(4)[None, :]  # (e, 4) lag-only nodal dofs
-    Me, Ce, Ke = blade.elements
-    Q = (np.einsum("eij,sej->sei", Me, qdd[:, idx]) + np.einsum("eij,sej->sei", Ce, qd[:, idx])
-         + np.einsum("eij,sej->sei", Ke, q[:, idx]))
-    Q[:, -1, 2] -= f1 + f2 * np.sin(psi)  # tip force on the last element's outboard node
-    if blade.absorber_element is not None:
-        k, M5, C5, K5 = blade.absorber_element
-        i5 = np.append(idx[k], q.shape[-1] - 1)
-        Q[:, k] = (qdd[:, i5] @ M5.T + qd[:, i5] @ C5.T + q[:, i5] @ K5.T)[:, :4]
-    return Q[:, :, 0], Q[:, :, 1]
-
-
-def force_summation(blade, response, f1, f2, psi, r, n_gauss=6, centrifugal_only=False):
-    """Axial force, drag shear and lag moment at stations ``r`` (/R) by force summation
-    (thesis Eqs. E.35-E.39). ``psi`` rad. Returns a dict ``axial, shear, moment`` of arrays
-    ``(n_psi, n_r)`` in the thesis sign (``m0 Omega^2 R^2``, ``m0 Omega^2 R^3``).
-    ``centrifugal_only`` keeps only the steady centrifugal radial loads ``m xi`` and
-    ``m_a (a + x_s)`` (those the beam carries as tension): the moments are then those of the
-    constraint method exactly (a consistency check)."""
-    s = blade.system
-    b = s.beam
-    nodes = np.asarray(b.nodes, dtype=float)
-    r = np.atleast_1d(np.asarray(r, dtype=float))
-    q, qd, qdd = (response.physical(psi, k) for k in range(3))  # constrained
-
-    def at(x, Q):  # deflections (len(x) flat, n_psi) -> (n_psi, len(x))
-        return modes.shape(s, Q.T, np.ravel(x)).T
-
-    xs, ws, _ = loads._quadrature(nodes, r, n_gauss)  # (n_r, K)
-    shape = (len(psi),) + xs.shape
-    v, vd, vdd = (at(xs, Q).reshape(shape) for Q in (q, qd, qdd))
-    v0 = at(r, q)[..., None]
-    m = blade.scale * np.interp(xs, blade.section.x, blade.section.mass)
-    dyn = 0.0 if centrifugal_only else 1.0
-    fu = m * (xs + 2.0 * dyn * vd)
-    fv = -m * (vdd - v)
-    # the steady centrifugal part exactly (piecewise linear mass), the dynamic part by quadrature
-    Su = blade.scale * blade.section.mass_moment(1, r)[None, :] + (ws * (fu - m * xs)).sum(-1)
-    Sv = (ws * fv).sum(-1)
-    Mz = (ws * ((xs - r[:, None]) * fv - (v - v0) * fu)).sum(-1)
-    F = (f1 + f2 * np.sin(psi))[:, None]
-    Sv = Sv + F
-    Mz = Mz + (1.0 - r) * F  # the tip force has no radial component
-    ab = s.absorber
-    if ab is not None:
-        a, ma = float(ab.station), float(ab.mass)
-        va, vad, vadd = (at([a], Q)[:, 0] for Q in (q, qd, qdd))
-        x, xd, xdd = q[:, -1], qd[:, -1], qdd[:, -1]
-        Fu = ma * (a + blade.static_offset + dyn * (x + 2.0 * vad - xdd))
-        Fv = -ma * (vadd + 2.0 * xd - va)
-        inboard = (r <= a + 1e-12)[None, :]
-        Su = Su + inboard * Fu[:, None]
-        Sv = Sv + inboard * Fv[:, None]
-        Mz = Mz + inboard * ((a - r[None, :]) * Fv[:, None] - (va[:, None] - v0[..., 0]) * Fu[:, None])
-    return {"axial": -Su, "shear": -Sv, "moment": -Mz}
-
-
-# --------------------------------------------------------------------------------------
 # Studies
 # --------------------------------------------------------------------------------------
 
-def _hart1_lag_only():
-    """HART I data and its lag-only section (no pitch, no pretwist: thesis Appendix E)."""
-    data = rotors.blade_section(rotors.load("hart1"))
+def _lag_only_section(rotor):
+    """A rotor's blade data and its lag-only section (no pitch, no pretwist: thesis Appendix E)."""
+    data = rotors.blade_section(rotors.load(rotor))
     sec = data.section
     return data, beam.Section(sec.x, sec.mass, sec.ei_flap, sec.ei_lag, np.zeros_like(sec.twist))
-
-
-def tip_force_for_response(blade, tip_mean, tip_amplitude):
-    """``(F1, F2)`` (``m0 Omega^2 R^2``) giving a tip response of mean ``tip_mean`` and 1/rev
-    amplitude ``tip_amplitude`` (/R) for ``blade`` without damping, with ``F2 > 0`` (the literal
-    reading of ``F1 + F2 sin psi``). The HART I 1/rev forcing lies above the first lag frequency
-    (0.60 /rev), so the 1/rev tip response is then in anti-phase: ``tip_mean - tip_amplitude sin psi``."""
-    unit = frequency_domain(blade, 1.0, 1.0).coefficients[:, blade.tip]
-    return float(tip_mean / unit[0]), float(abs(tip_amplitude / unit[2]))
 
 
 def _config(**kw):
     return {k: (list(np.atleast_1d(v).tolist()) if np.ndim(v) else v) for k, v in kw.items()}
 
 
-def response(a=0.5, zeta_a=0.3, alpha_m=0.05, alpha_f=1.0, static_offset=STATIC_OFFSET, n_elements=20,
-             n_modes=None, n_harmonics=2, n_psi=73, n_r=101, f1=None, f2=None, tip_mean_m=TIP_MEAN_M,
-             tip_amplitude_m=TIP_AMPLITUDE_M, keep_mass=False, absorber_tension=True):
+def response(table_e_1: xr.Dataset, a=0.5, zeta_a=0.3, alpha_m=0.05, alpha_f=1.0, static_offset=STATIC_OFFSET,
+             n_elements=20, n_modes=None, n_harmonics=2, n_psi=73, n_r=101, f1=None, f2=None, tip_mean_m=TIP_MEAN_M,
+             tip_amplitude_m=TIP_AMPLITUDE_M, keep_mass=False, absorber_tension=True, rotor="hart1"):
     """HART I lag-only blade with and without the absorber under the tip force (thesis Figs E-4 ... E-14).
+
+    ``table_e_1``: the :func:`rotorabs.studies.s5_modes.table_e_1` dataset of the same rotor and
+    ``n_elements``; its first lag frequency (/rev) tunes the absorber (``alpha_f``). ``rotor``: the
+    blade (package rotor name, rotor file path or :class:`rotorabs.rotors.Rotor`).
 
     ``f1, f2`` (``m0 Omega^2 R^2``): the tip force; by default chosen so that the blade
     *without* the absorber has a tip response of mean ``tip_mean_m`` and 1/rev amplitude
@@ -367,8 +96,11 @@ def response(a=0.5, zeta_a=0.3, alpha_m=0.05, alpha_f=1.0, static_offset=STATIC_
     distributions (force summation) at ``psi_cut``, loads at the absorber station, the
     root axial-force increase (%), the tip force and the scales. See the module docstring.
     """
-    data, section = _hart1_lag_only()
-    nu = float(s5_modes.table_e_1(n_elements)["frequency_per_rev"].sel(mode="lag1"))
+    data, section = _lag_only_section(rotor)
+    if int(table_e_1["n_elements"]) != int(n_elements):
+        raise ValueError(f"table_e_1 has {int(table_e_1['n_elements'])} elements, the response {n_elements}: "
+                         "the absorber is tuned to the first lag frequency of the same mesh")
+    nu = float(table_e_1["frequency_per_rev"].sel(mode="lag1"))
     blades = {c: lag_only_blade(section, n_elements, a, zeta_a, alpha_m, alpha_f, nu, static_offset,
                                 with_absorber=(c == "with_absorber"), keep_mass=keep_mass,
                                 absorber_tension=absorber_tension)
@@ -486,7 +218,8 @@ def comparison(a=0.5, zeta_a=0.3, alpha_m=0.05, alpha_f=1.0, nu_zeta=0.7, ei_sti
     x ``psi`` with ``tip_response``, ``absorber_response`` (in) and the lag-mode
     ``frequency`` (/rev) and ``damping`` (%).
     """
-    radius_in = 12.0 * float(rotors.load(rotor).value("radius"))
+    rotor = rotors.load(rotor)
+    radius_in = 12.0 * float(rotor.value("radius"))
     sec = beam.Section.uniform(ei_stiff, ei_stiff)
     Ib = sec.mass_moment(2)
     bl = lag_only_blade(sec, n_elements, a, zeta_a, alpha_m, alpha_f, nu_zeta, 0.0, with_absorber=True,
@@ -522,16 +255,33 @@ def comparison(a=0.5, zeta_a=0.3, alpha_m=0.05, alpha_f=1.0, nu_zeta=0.7, ei_sti
     return finalize(ds, title="Rigid vs stiffened elastic blade with absorber, tip response (thesis Fig E-3)",
                     study="se", config=_config(a=a, zeta_a=zeta_a, alpha_m=alpha_m, alpha_f=alpha_f,
                                                nu_zeta=nu_zeta, ei_stiff=ei_stiff, n_elements=n_elements,
-                                               f2=f2, tip_amplitude_in=tip_amplitude_in, rotor=rotor,
+                                               f2=f2, tip_amplitude_in=tip_amplitude_in, rotor=rotor.name,
                                                n_psi=n_psi),
                     references=s5_modes.REFERENCES)
 
 
-def claims(response_ds, table_e_1, thesis_claims):
-    """The SE claims table: Table E-1 and the stiffness ratio (:func:`s5_modes.claims_se`) and
-    ``SE.root_axial.increase`` from ``response_ds`` (:func:`response`)."""
-    base = s5_modes.claims_se(table_e_1, thesis_claims)
-    rows = [r for r in base.to_dict("records") if r["id"] != "SE.root_axial.increase"]
+def claims(response_ds: xr.Dataset, table_e_1: xr.Dataset, thesis_claims, a=0.5,
+           static_offset=STATIC_OFFSET) -> pd.DataFrame:
+    """The SE claims table, every row from a dataset: Table E-1 lag frequencies (``table_e_1``), the
+    static/dynamic stiffness ratio ``(a + x_s) / x_s / (1 + nu_L1^2)`` (``a = 0.5``, ``x_s = 0.025``,
+    nu_L1 the lag-only first frequency of ``table_e_1`` in /rev, alpha_f = 1) and
+    ``SE.root_axial.increase`` from ``response_ds`` (:func:`response`). ``thesis_claims``: the claims
+    CSV path or frame."""
+    thesis_claims = load_thesis_claims(thesis_claims)
+    rows = []
+    ids = set(thesis_claims["id"])
+    for mode in table_e_1["mode"].values:
+        cid = f"SE.tableE-1.{mode}"
+        if cid in ids:
+            rows.append(claim_row(cid, thesis_value(thesis_claims, cid),
+                                  float(table_e_1["frequency_hz"].sel(mode=mode)), "Hz",
+                                  note="lag-only HART I beam (Eq. E.20), no pitch, "
+                                       f"{int(table_e_1['n_elements'])} elements"))
+    nu = float(table_e_1["frequency_per_rev"].sel(mode="lag1"))
+    ratio = (a + static_offset) / static_offset / (1.0 + nu**2)
+    rows.append(claim_row("SE.stiffness_ratio", thesis_value(thesis_claims, "SE.stiffness_ratio"), ratio, "1",
+                          note=f"a = {a}, x_s = {static_offset} R, alpha_f = 1 at the lag-only "
+                               f"nu_L1 = {nu:.4f} /rev; thesis 'about 15'"))
     cid = "SE.root_axial.increase"
     inc = float(response_ds["root_axial_increase"])
     rows.append(claim_row(cid, thesis_value(thesis_claims, cid), inc, "%",
@@ -539,4 +289,3 @@ def claims(response_ds, table_e_1, thesis_claims):
                                "(a = 0.5, alpha_m = 0.05, x_s = 0.025 R); with the blade mass reduced by "
                                "1 - alpha_m (keep_mass=True) it is 1.4 %"))
     return study_table(rows, thesis_claims, "SE")
-

@@ -2,8 +2,9 @@
 
 Coordinates ``q = [zeta, x_c / R]`` (lag angle in rad, chordwise absorber
 displacement aft of its static position, by rotor radius); nondimensional time
-``psi = Omega t``, so eigenvalues are in 1/rev. The matrices are compiled from
-the sympy derivation :func:`rotorabs.derivations.rigid_blade_offset.derive_chordwise`,
+``psi = Omega t``, so eigenvalues are in 1/rev. The matrices are evaluated by numpy
+code generated (:func:`rotorabs.models.generated.rigid_blade_offset.evaluate_chordwise`)
+from the sympy derivation :func:`rotorabs.derivations.rigid_blade_offset.derive_chordwise`,
 the single source of the model:
 
     M = [[1 + 3 alpha_m ((r_c - e)^2 + c_a^2), 3 alpha_m (r_c - e)], [r_c - e, 1]]
@@ -15,18 +16,10 @@ the single source of the model:
 
 from __future__ import annotations
 
-from functools import cache
-
-from rotorabs.derivations.codegen import compile_derivation
-from rotorabs.derivations.rigid_blade_offset import CHORDWISE_PARAMETERS, derive_chordwise
+from rotorabs.models.generated.rigid_blade_offset import evaluate_chordwise
 
 COORDINATES = ("lag", "absorber")
 """Names of the two coordinates, in matrix order."""
-
-
-@cache
-def _compiled():
-    return compile_derivation(derive_chordwise(), CHORDWISE_PARAMETERS)
 
 
 def matrices(r_c, c_a, e, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L=0.0):
@@ -44,12 +37,10 @@ def matrices(r_c, c_a, e, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L=0.0):
     nu_zeta : rotating lag frequency, /rev (total lag stiffness / ``I_b Omega^2``).
     zeta_L : blade lag structural damping ratio.
     """
-    f = _compiled()
-    args = (r_c, c_a, e, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L)
-    return f["M"](*args), f["C"](*args), f["K"](*args)
+    out = evaluate_chordwise(r_c, c_a, e, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L)
+    return out["M"], out["C"], out["K"]
 
 
 def energy_weights(r_c, c_a, e, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L=0.0):
     """Kinetic-energy weights of ``[zeta, x_c/R]`` in units of ``I_b Omega^2``, shape ``(..., 2)``."""
-    w = _compiled()["energy_weights"](r_c, c_a, e, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L)
-    return w[..., 0]
+    return evaluate_chordwise(r_c, c_a, e, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L)["energy_weights"][..., 0]

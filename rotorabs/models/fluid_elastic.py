@@ -1,29 +1,30 @@
 """Two-degree-of-freedom rigid blade with a radial fluid-elastic absorber (thesis Eq. 6.2).
 
 Coordinates ``q = [zeta, x_r / R]`` (``x_r`` the primary mass); nondimensional
-time ``psi = Omega t``. Compiled from :func:`rotorabs.derivations.fluid_elastic.derive`
-for each spring convention (``"retuned"``: ``alpha_f``, ``zeta_a`` describe
-the device's own rotating mode; ``"chapter2"``: the Chapter-2 spring and
-damper of the primary mass alone).
+time ``psi = Omega t``. Evaluated by numpy code generated
+(:mod:`rotorabs.models.generated.fluid_elastic`) from
+:func:`rotorabs.derivations.fluid_elastic.derive` for each spring convention
+(``"retuned"``: ``alpha_f``, ``zeta_a`` describe the device's own rotating mode;
+``"chapter2"``: the Chapter-2 spring and damper of the primary mass alone).
 """
 
 from __future__ import annotations
 
-from functools import cache
-
 import numpy as np
 
-from rotorabs.derivations.codegen import compile_derivation
-from rotorabs.derivations.fluid_elastic import PARAMETERS, SPRING_CONVENTIONS, derive
+from rotorabs.models.generated import fluid_elastic as generated
+from rotorabs.models.generated.fluid_elastic import SPRING_CONVENTIONS
 from rotorabs.models.rigid_blade_radial import COORDINATES
 
 __all__ = ["COORDINATES", "SPRING_CONVENTIONS", "matrices", "energy_weights", "static_offset",
-           "coupling_factor", "effective_mass_factor", "derive"]
+           "coupling_factor", "effective_mass_factor"]
 
 
-@cache
-def _compiled(spring):
-    return compile_derivation(derive(spring), PARAMETERS)
+def _evaluate(spring, *args):
+    """Generated outputs of the derivation for ``spring`` (one of :data:`SPRING_CONVENTIONS`)."""
+    if spring not in SPRING_CONVENTIONS:
+        raise ValueError(f"spring must be one of {SPRING_CONVENTIONS}")
+    return getattr(generated, f"evaluate_{spring}")(*args)
 
 
 def matrices(a, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L, mu_t, G, spring="retuned"):
@@ -33,15 +34,13 @@ def matrices(a, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L, mu_t, G, spring="retu
     other parameters as in :func:`rotorabs.models.rigid_blade_radial.matrices`
     with ``alpha_m`` the primary mass / blade mass.
     """
-    f = _compiled(spring)
-    args = (a, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L, mu_t, G)
-    return f["M"](*args), f["C"](*args), f["K"](*args)
+    out = _evaluate(spring, a, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L, mu_t, G)
+    return out["M"], out["C"], out["K"]
 
 
 def energy_weights(a, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L, mu_t, G, spring="retuned"):
     """Kinetic-energy weights of ``[zeta, x_r/R]`` in units of ``I_b Omega^2``, shape ``(..., 2)``."""
-    w = _compiled(spring)["energy_weights"](a, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L, mu_t, G)
-    return w[..., 0]
+    return _evaluate(spring, a, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L, mu_t, G)["energy_weights"][..., 0]
 
 
 def coupling_factor(mu_t, G):

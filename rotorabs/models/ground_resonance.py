@@ -1,7 +1,8 @@
 """Rotor-body ground resonance with radial absorbers (thesis Ch. 3): batched RPM sweeps.
 
-The 8 x 8 multiblade matrices come from :mod:`rotorabs.derivations.ground_resonance`
-(the single source of the model) in ``q = [beta_1c, beta_1s, zeta_1c, zeta_1s, x_1c,
+The 8 x 8 multiblade matrices are evaluated by :mod:`rotorabs.models.generated.ground_resonance`,
+numpy code generated from :mod:`rotorabs.derivations.ground_resonance` (the single source of the
+model), in ``q = [beta_1c, beta_1s, zeta_1c, zeta_1s, x_1c,
 x_1s, alpha_x, alpha_y]``; nondimensional time ``psi = Omega t``, lengths by ``R - e``.
 Eigenvalues ``s`` are in 1/rev; dimensional values are ``s Omega`` (1/s), fixed-frame
 modal frequencies ``Im(s) Omega / (2 pi)`` in Hz, decay rates ``-Re(s) Omega`` in 1/s
@@ -50,15 +51,14 @@ follows a continuous branch through coalescences and veerings.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cache
 
 import numpy as np
 
-from rotorabs.derivations.codegen import matrix_function
-from rotorabs.derivations.ground_resonance import PARAMETERS, PSI, derive, derive_blade
 from rotorabs.linear import energy_participation, greedy_assignment, modal_analysis, track_modes
+from rotorabs.models.generated import ground_resonance as generated
+from rotorabs.models.generated.ground_resonance import PARAMETERS
 
-COORDINATES = ("beta_1c", "beta_1s", "zeta_1c", "zeta_1s", "x_1c", "x_1s", "alpha_x", "alpha_y")
+COORDINATES = generated.COORDINATES
 """Fixed-frame coordinates, in matrix order."""
 
 MODES = ("regressing_flap", "progressing_flap", "regressing_lag", "progressing_lag",
@@ -149,35 +149,19 @@ def divergence_rpm(rotor, tuning_rpm=750.0, *, s_beta_star=None):
     return float(np.sqrt(ka_ma) * 30 / np.pi)
 
 
-@cache
-def _compiled():
-    d = derive()
-    return {k: matrix_function(d[k], PARAMETERS) for k in ("M", "C", "K", "energy_weights")}
-
-
-@cache
-def _compiled_blade():
-    d = derive_blade()
-    args = (*PARAMETERS, PSI)
-    return {"M": matrix_function(d["M"], args),
-            "C": matrix_function(d["C"] + d["Ca"], args),
-            "K": matrix_function(d["K"] + d["Ka"], args)}
-
-
 def _args(params):
-    return tuple(params[str(p)] for p in PARAMETERS)
+    return tuple(params[p] for p in PARAMETERS)
 
 
 def matrices(params):
     """Nondimensional 8 x 8 ``M, C, K`` for a dict of all :data:`PARAMETERS` (broadcast)."""
-    f = _compiled()
-    args = _args(params)
-    return f["M"](*args), f["C"](*args), f["K"](*args)
+    out = generated.evaluate(*_args(params))
+    return out["M"], out["C"], out["K"]
 
 
 def energy_weights(params):
     """Kinetic-energy weights of :data:`COORDINATES` (units ``N_b I_beta Omega^2 / 2``)."""
-    return _compiled()["energy_weights"](*_args(params))[..., 0]
+    return generated.evaluate(*_args(params))["energy_weights"][..., 0]
 
 
 def rotating_matrices(params, psi, n_blades):
@@ -190,7 +174,6 @@ def rotating_matrices(params, psi, n_blades):
     ``N_b I_beta Omega^2 / 2`` as the multiblade body equations. Returns ``M, C, K``
     of shape ``(..., 3 N_b + 2, 3 N_b + 2)`` for a scalar ``psi``.
     """
-    f = _compiled_blade()
     nb, n = n_blades, 3 * n_blades + 2
     args = _args(params)
     shape = np.broadcast(*args).shape
@@ -198,8 +181,9 @@ def rotating_matrices(params, psi, n_blades):
     body = {0: ("i_x", "i_y"), 1: ("c_x", "c_y"), 2: ("k_x", "k_y")}
     for i in range(nb):
         psi_i = psi + 2 * np.pi * i / nb
+        blades = generated.evaluate_blade(*args, psi_i)
         for mat, key in zip(out, ("M", "C", "K"), strict=True):
-            blade = f[key](*args, psi_i)
+            blade = blades[key]
             rows = [i, nb + i, 2 * nb + i, 3 * nb, 3 * nb + 1]
             for r_loc, r_glob in enumerate(rows):
                 scale = 2 / nb if r_loc >= 3 else 1.0

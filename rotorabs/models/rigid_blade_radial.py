@@ -2,26 +2,19 @@
 
 Coordinates ``q = [zeta, x_r / R]`` (lag angle in rad, absorber displacement
 by rotor radius); nondimensional time ``psi = Omega t``, so eigenvalues are in
-1/rev. The matrices are compiled from the sympy derivation in
+1/rev. The matrices are evaluated by :mod:`rotorabs.models.generated.rigid_blade_radial`,
+numpy code generated from the sympy derivation
 :mod:`rotorabs.derivations.rigid_blade_radial`, the single source of the model.
 """
 
 from __future__ import annotations
 
-from functools import cache
-
 import numpy as np
 
-from rotorabs.derivations.codegen import compile_derivation
-from rotorabs.derivations.rigid_blade_radial import PARAMETERS, derive
+from rotorabs.models.generated import rigid_blade_radial as generated
 
 COORDINATES = ("lag", "absorber")
 """Names of the two coordinates, in matrix order."""
-
-
-@cache
-def _compiled():
-    return compile_derivation(derive(), PARAMETERS)
 
 
 def matrices(a, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L=0.0):
@@ -36,15 +29,13 @@ def matrices(a, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L=0.0):
     nu_zeta : rotating lag frequency, /rev.
     zeta_L : blade lag structural damping ratio.
     """
-    f = _compiled()
-    args = (a, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L)
-    return f["M"](*args), f["C"](*args), f["K"](*args)
+    out = generated.evaluate(a, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L)
+    return out["M"], out["C"], out["K"]
 
 
 def energy_weights(a, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L=0.0):
     """Kinetic-energy weights of ``[zeta, x_r/R]`` in units of ``I_b Omega^2``, shape ``(..., 2)``."""
-    w = _compiled()["energy_weights"](a, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L)
-    return w[..., 0]
+    return generated.evaluate(a, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L)["energy_weights"][..., 0]
 
 
 def static_offset(a, alpha_f, nu_zeta):

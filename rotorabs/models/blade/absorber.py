@@ -1,7 +1,8 @@
 """Radial absorber embedded in the elastic blade (thesis Section 5.4, Eqs. 5.25-5.30).
 
-The absorber's contributions come from the sympy derivation
-:mod:`rotorabs.derivations.blade_absorber` (the single source of its terms):
+The absorber's contributions are evaluated by :mod:`rotorabs.models.generated.blade_absorber`,
+numpy code generated from the sympy derivation :mod:`rotorabs.derivations.blade_absorber`
+(the single source of its terms):
 in the local coordinates ``[v, w, x]`` (blade lag and flap deflection at the
 absorber station, absorber slide)
 
@@ -37,14 +38,11 @@ spring holds the centrifugal load ``m_a Omega^2 a`` at the static offset
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cache
 
 import numpy as np
-import sympy as sp
 
-from rotorabs.derivations.blade_absorber import PARAMETERS, derive
-from rotorabs.derivations.codegen import matrix_function
 from rotorabs.models.blade import beam
+from rotorabs.models.generated import blade_absorber as generated
 
 __all__ = [
     "Absorber",
@@ -54,14 +52,6 @@ __all__ = [
     "attach",
     "blade_with_absorber",
 ]
-
-
-@cache
-def _compiled():
-    d = derive()
-    out = {k: matrix_function(d[k], PARAMETERS) for k in ("M", "C", "K", "f")}
-    out["tension"] = matrix_function(sp.Matrix([[d["tension"]]]), PARAMETERS)
-    return out
 
 
 @dataclass(frozen=True)
@@ -83,13 +73,14 @@ class Absorber:
     static_offset: np.ndarray = 0.0
 
     def parameters(self, precone=0.0):
-        """Arguments of the compiled derivation, in :data:`PARAMETERS` order."""
+        """Arguments of the generated derivation, in the order of
+        :data:`rotorabs.models.generated.blade_absorber.PARAMETERS`."""
         return (self.mass, self.station, self.static_offset, self.stiffness, self.damping,
                 precone)
 
     def tension_share(self):
         """``(station, force)`` for :func:`rotorabs.models.blade.beam.assemble`."""
-        return self.station, _compiled()["tension"](*self.parameters())[..., 0, 0]
+        return self.station, generated.evaluate(*self.parameters())["tension"]
 
     @property
     def frequency(self):
@@ -192,10 +183,8 @@ def attach(system, absorber, precone=0.0):
         return BladeSystem(system, None, system.M, system.C, system.K,
                            np.zeros(system.M.shape[:-1]), system.M_full, system.C_full,
                            system.K_full, np.zeros(system.M_full.shape[:-1]), None)
-    f = _compiled()
-    args = absorber.parameters(precone)
-    local = {k: f[k](*args) for k in ("M", "C", "K")}  # (..., 3, 3)
-    load = f["f"](*args)[..., 0]  # (..., 3)
+    local = generated.evaluate(*absorber.parameters(precone))  # M, C, K (..., 3, 3), f (..., 3, 1)
+    load = local["f"][..., 0]  # (..., 3)
     n_full = system.M_full.shape[-1]
     dirs = system.directions
     # local coordinate order [v, w, x]; keep the directions the blade has

@@ -1,5 +1,7 @@
 """Propulsive trim of the BO-105-type rotor-fuselage (thesis Eq. 5.36, Table 5-2)."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -26,17 +28,68 @@ def test_tail_rotor_thrust_is_blade_element_momentum():
     assert trim.tail_rotor_thrust(np.radians(6.0), 0.3, VEHICLE) > t
 
 
-def test_vehicle_residuals_balance_by_hand():
-    mu, a, f, th = 0.3, np.radians(5.0), np.radians(-2.0), np.radians(4.0)
-    v = VEHICLE
-    cd = 0.5 * mu**2 * v.flat_plate
-    lht = -0.5 * mu**2 * v.htail_area * v.htail_slope * a
-    ttr = trim.tail_rotor_thrust(th, mu, v)
-    F = np.array([v.weight * np.sin(a) - cd * np.cos(a),
-                  -ttr - cd * np.sin(a) * np.sin(f) - v.weight * np.cos(a) * np.sin(f),
-                  -lht + cd * np.sin(a) * np.cos(f) + v.weight * np.cos(a) * np.cos(f)])
-    M = np.array([v.hub_height * F[1] + v.z_tr * ttr, -v.hub_height * F[0] + v.x_ht * lht, -v.x_tr * ttr])
-    assert np.allclose(trim.vehicle_residuals(F, M, a, f, th, mu, v), 0, atol=1e-16)
+def _rotation(axis, angle):
+    """Right-handed rotation matrix about the coordinate ``axis`` (0, 1, 2)."""
+    c, s = np.cos(angle), np.sin(angle)
+    i, j = [k for k in range(3) if k != axis]
+    r = np.eye(3)
+    r[i, i], r[i, j], r[j, i], r[j, j] = c, -s, s, c
+    return r if axis != 1 else r.T  # about Y: z x -> x, the cyclic order (z, x)
+
+
+def _rigid_body_residuals(F, M, alpha_s, phi_s, ttr, mu_inf, v):
+    """Force and moment sums on the fuselage about the c.g., from vectors and cross products.
+
+    Earth frame X aft, Y right, Z up; the hub frame is tilted nose down by ``alpha_s`` (about
+    ``-Y``) and right side down by ``phi_s`` (about ``-X``). Gravity ``(0, 0, -W)`` and the
+    drag ``(D, 0, 0)`` (air moving aft past the aircraft) at the c.g. (origin), the hub at
+    ``(0, 0, h)``, the tail rotor thrust ``T e_Y`` at ``(x_tr, 0, z_tr)``, the tail lift along the
+    hub ``Z`` at ``(x_ht, 0, 0)`` with incidence ``-alpha_s``.
+    """
+    hub_in_earth = _rotation(1, -alpha_s) @ _rotation(0, -phi_s)
+    to_hub = hub_in_earth.T
+    weight = to_hub @ np.array([0.0, 0.0, -v.weight])
+    drag = to_hub @ np.array([0.5 * mu_inf**2 * v.flat_plate, 0.0, 0.0])
+    lift = np.array([0.0, 0.0, 0.5 * mu_inf**2 * v.htail_area * v.htail_slope * (-alpha_s)])
+    thrust = np.array([0.0, ttr, 0.0])
+    forces = [(np.zeros(3), weight), (np.zeros(3), drag), (np.array([0.0, 0.0, v.hub_height]), F),
+              (np.array([v.x_tr, 0.0, v.z_tr]), thrust), (np.array([v.x_ht, 0.0, 0.0]), lift)]
+    total = sum(f for _, f in forces)
+    moment = M + sum(np.cross(r, f) for r, f in forces)
+    return np.concatenate([total, moment])
+
+
+def test_rotation_tilts_the_shaft_forward():
+    """Nose down: the hub Z axis leans forward (-X); right side down: the hub Y axis points down."""
+    assert (_rotation(1, -0.1) @ [0, 0, 1])[0] < 0
+    assert (_rotation(0, -0.1) @ [0, 1, 0])[2] < 0
+
+
+@pytest.mark.parametrize("thrust_unknown", [False, True])
+def test_vehicle_residuals_are_the_rigid_body_equilibrium(thrust_unknown):
+    """The six residuals equal the force and moment sums of an independent vector formulation."""
+    v = dataclasses.replace(VEHICLE, thrust_unknown=thrust_unknown)
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        F, M = rng.normal(0, 0.005, 3), rng.normal(0, 0.001, 3)
+        a, f, th = rng.uniform(-0.2, 0.2, 3)
+        mu = rng.uniform(0.0, 0.4)
+        ttr = th if thrust_unknown else trim.tail_rotor_thrust(th, mu, v)
+        np.testing.assert_allclose(trim.vehicle_residuals(F, M, a, f, th, mu, v),
+                                   _rigid_body_residuals(F, M, a, f, ttr, mu, v), rtol=0, atol=1e-15)
+
+
+def test_hover_equilibrium_by_hand():
+    """Hover, shaft upright: thrust carries the weight, the tail rotor's side force and yaw moment the torque."""
+    v = dataclasses.replace(VEHICLE, thrust_unknown=True)
+    torque = 4e-4
+    T = torque / v.x_tr  # yaw balance with the tail rotor on the arm x_tr
+    F = np.array([0.0, -T, v.weight])  # the rotor's side force cancels the tail-rotor thrust
+    M = np.array([v.hub_height * -T + v.z_tr * T, 0.0, -torque])  # roll from the two side forces
+    assert np.allclose(trim.vehicle_residuals(F, M, 0.0, 0.0, T, 0.0, v), 0.0, atol=1e-18)
+    # tilting the shaft with nothing else changed unbalances the horizontal force by W sin(alpha)
+    r = trim.vehicle_residuals(F, M, 0.1, 0.0, T, 0.0, v)
+    assert r[0] == pytest.approx(-v.weight * np.sin(0.1), rel=1e-12)
 
 
 @pytest.fixture(scope="module")

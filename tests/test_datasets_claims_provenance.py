@@ -1,5 +1,6 @@
 """Dataset conventions, claims rows and provenance."""
 
+from csv import DictReader
 from pathlib import Path
 
 import numpy as np
@@ -78,9 +79,20 @@ def test_claim_rows_and_not_covered():
         claims.study_table([dict(row, id="S3.nonsense")], thesis, "S2")
 
 
+def test_load_thesis_claims_takes_a_path_or_a_frame():
+    csv = Path(__file__).parents[1] / "data" / "thesis_claims.csv"
+    frame = claims.load_thesis_claims(csv)
+    assert claims.load_thesis_claims(frame) is frame  # already loaded: returned as is
+    assert claims.load_thesis_claims(str(csv)).equals(frame)
+    # printed values kept as text, exactly as in the file (a trailing zero sets the tolerance)
+    with open(csv, newline="") as f:
+        printed = {r["id"]: r["thesis_value"] for r in DictReader(f)}
+    assert all(claims.thesis_value(frame, cid) == value for cid, value in printed.items())
+
+
 def test_solver_sources_follow_imports_without_importing():
     files = {p.name for p in provenance.solver_sources("rotorabs.studies.s2")}
-    assert {"s2.py", "rigid_blade_radial.py", "linear.py", "datasets.py", "codegen.py"} <= files
+    assert {"s2.py", "rigid_blade_radial.py", "linear.py", "datasets.py"} <= files
     assert provenance.solver_hash("rotorabs.studies.s2") != provenance.solver_hash("rotorabs.linear")
 
 

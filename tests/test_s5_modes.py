@@ -2,19 +2,19 @@
 
 from pathlib import Path
 
-import matplotlib
 import numpy as np
+import pandas as pd
 import pytest
+import xarray as xr
+import yaml
 
+from rotorabs import rotors
 from rotorabs.claims import COLUMNS, load_thesis_claims
-from rotorabs.figures import chapter5
-from rotorabs.figures.style import save_figure
-from rotorabs.models.blade import absorber, beam, modes
-from rotorabs.rotors import blade_section, load
 from rotorabs.studies import s2
 from rotorabs.studies import s5_modes as s5
 
-CLAIMS = load_thesis_claims(Path(__file__).parents[1] / "data" / "thesis_claims.csv")
+CLAIMS_CSV = Path(__file__).parents[1] / "data" / "thesis_claims.csv"
+CLAIMS = load_thesis_claims(CLAIMS_CSV)
 STATUSES = {"reproduced", "differs", "not covered"}
 
 
@@ -87,90 +87,57 @@ def test_table_5_6_and_e_1_frames(t56, te1):
     out = s5.table_5_6_frame(t56, CLAIMS)
     np.testing.assert_array_equal(out["alpha_m"], [0.01, 0.03, 0.05])
     np.testing.assert_array_equal(out["thesis_elastic_percent"], _thesis("S5.table5-6.elastic."))
-    assert np.all(out["computed_rigid_percent"] > 5.0) and np.all(out["computed_rigid_percent"] < 15.0)
+    # the rigid column is the S2 two-dof model at nu_zeta = the HART I first lag frequency
+    nu = float(t56["nu_lag"])
+    rigid = s2.modal_sweep(0.5, 0.3, [0.01, 0.03, 0.05], 1.0, nu_zeta=nu)["damping_ratio"].sel(mode="lag")
+    np.testing.assert_allclose(out["computed_rigid_percent"], np.round(100 * rigid.values.ravel(), 2), atol=1e-12)
+    np.testing.assert_allclose(out["nu_zeta_rigid"], round(nu, 4))
     e1 = s5.table_e_1_frame(te1, CLAIMS)
     np.testing.assert_array_equal(e1["thesis_hz"], [10.3, 75.99, 190.75])
     assert np.all(np.abs(e1["difference_percent"]) < 1.0)
 
 
-def test_claims_cover_every_s5_claim(t55, t53, t56):
-    out = s5.claims(t55, t53, t56, CLAIMS)
-    assert list(out.columns) == COLUMNS
-    assert list(out["id"]) == list(CLAIMS.loc[CLAIMS["study"] == "S5", "id"])
-    assert set(out["status"]) <= STATUSES
+def test_claim_rows_of_the_structure(t55, t53, t56):
+    out = pd.DataFrame(s5.claim_rows(t55, t53, t56, CLAIMS_CSV), columns=COLUMNS)
+    assert set(out["id"]) <= set(CLAIMS.loc[CLAIMS["study"] == "S5", "id"])
+    assert set(out["status"]) <= STATUSES - {"not covered"}  # computed rows only, no placeholders
     by = out.set_index("id")
     assert all(by.loc[f"S5.table5-5.{m}", "status"] == "reproduced"
                for m in ("lag1", "flap1", "flap2", "lag2", "flap3", "lag3"))
-    assert by.loc["S5.table5-2.theta_75", "status"] == "not covered"
-    assert by.loc["S5.table5-2.theta_75", "note"] == s5.PART_2_NOTE
-    assert by.loc["S5.hub_4p.outboard_decrease", "note"] == s5.PART_2_NOTE
+    assert not by.index.str.startswith("S5.table5-2.").any()
     elastic = by.loc[by.index.str.startswith("S5.table5-3.elastic.")]
     assert len(elastic) == 27 and not (elastic["status"] == "not covered").any()
     assert all(elastic.loc[elastic["status"] == "differs", "note"].str.contains("computed/thesis"))
     # stiffness ratios 9 ... 20 (thesis) reproduced
     assert by.loc["S5.stiffness_ratio.min", "status"] == "reproduced"
     assert by.loc["S5.stiffness_ratio.max", "status"] == "reproduced"
-    # constant tuned spring: x = a R / nu^2 with the elastic nu_L1
+    # constant tuned spring: x = a R / nu^2 with the elastic nu_L1 and the rotor file's radius
     nu = float(t53["nu_lag"])
     assert float(by.loc["S5.constant_spring_static.a=0.3", "computed_value"]) == pytest.approx(
-        0.3 * 16.2 / nu**2, rel=1e-3)
+        0.3 * float(rotors.load("bo105").value("radius")) / nu**2, rel=1e-3)
 
 
-def test_claims_se(te1):
-    out = s5.claims_se(te1, CLAIMS)
-    assert list(out["id"]) == list(CLAIMS.loc[CLAIMS["study"] == "SE", "id"])
-    by = out.set_index("id")
-    assert (by.loc[by.index.str.startswith("SE.tableE-1."), "status"] == "reproduced").all()
-    nu = float(te1["frequency_per_rev"].sel(mode="lag1"))
-    assert float(by.loc["SE.stiffness_ratio", "computed_value"]) == pytest.approx(
-        (0.525 / 0.025) / (1 + nu**2), rel=1e-3)
-    assert by.loc["SE.root_axial.increase", "status"] == "not covered"
+def test_rotor_by_name_path_or_object(te1):
+    for rotor in (rotors.path("hart1"), str(rotors.path("hart1")), rotors.load("hart1")):
+        xr.testing.assert_identical(s5.table_e_1(rotor=rotor), te1)
 
 
-def test_root_offset_zero_is_the_default_table(sens, t53):
-    at0 = sens["lag_damping"].sel(root_offset=0.0)
-    np.testing.assert_allclose(at0.values, t53["lag_damping"].values, rtol=1e-9, atol=1e-9)
-    assert float(sens["lag_frequency_baseline"].sel(root_offset=0.0)) == pytest.approx(float(t53["nu_lag"]))
+def test_user_rotor_file(tmp_path, te1):
+    """A user rotor file: twice the rotor speed and four times the bending stiffness is the same
+    nondimensional blade (EI / (m0 Omega^2 R^4)), so the same /rev frequencies and twice the Hz."""
+    raw = yaml.safe_load(rotors.path("hart1").read_text())
+    raw["parameters"]["rotor_speed"]["value"] *= 2.0
+    table = raw["tables"]["structural_2"]
+    stiff = [table["columns"].index(c) for c in ("EI_flap_N_m2", "EI_lag_N_m2")]
+    table["rows"] = [[4.0 * v if k in stiff else v for k, v in enumerate(row)] for row in table["rows"]]
+    user = tmp_path / "fast.yaml"
+    user.write_text(yaml.safe_dump(raw))
+    fast = s5.table_e_1(rotor=user)
+    np.testing.assert_allclose(fast["frequency_per_rev"], te1["frequency_per_rev"], rtol=1e-10)
+    np.testing.assert_allclose(fast["frequency_hz"], 2.0 * te1["frequency_hz"], rtol=1e-10)
 
 
-def test_root_offset_target_and_monotone(sens, rigid):
-    nu_target = s5._justified_nu(rigid)
-    assert float(sens["nu_target"]) == pytest.approx(nu_target)
-    r_t = float(sens["root_offset_at_target"])
-    assert 0.0 < r_t < 0.05
-    assert float(sens["lag_frequency_baseline"].sel(root_offset=r_t)) == pytest.approx(nu_target, abs=1e-7)
-    nu = sens["lag_frequency_baseline"].values
-    assert np.all(np.diff(nu) > 0)  # a shorter, stiffer-rooted beam: higher lag frequency
-    # weakly coupled inboard case: less damping as the root moves out (less inboard motion)
-    weak = sens["lag_damping"].sel(a=0.3, zeta_a=0.7, alpha_m=0.01).values
-    assert np.all(np.diff(weak) < 0)
-
-
-def test_root_offset_batched_matches_direct_construction(sens):
-    """One case at r0 = 0.05 rebuilt from a Section that starts at r0 (as the rotor file would)."""
-    rotor = load("bo105")
-    data = blade_section(rotor)
-    r0 = 0.05
-    sec = beam.Section.uniform(float(rotor.value("EI_flap_nondim")), float(rotor.value("EI_lag_nondim")),
-                               twist_rate=np.radians(rotor.value("linear_twist")), root=r0)
-    bare = absorber.attach(beam.assemble(sec, beam.mesh(6, root=r0), collective=data.collective), None)
-    nu = modes.analyse(bare).take("lag")[0][0]
-    assert nu == pytest.approx(float(sens["lag_frequency_baseline"].sel(root_offset=r0)), rel=1e-10)
-    system = absorber.blade_with_absorber(sec, 6, 0.5, 0.5, 0.03, 1.0, nu,
-                                          static_offset=s5.STATIC_OFFSET, collective=data.collective)
-    z = 100 * modes.analyse(system).take("lag")[1][0]
-    assert z == pytest.approx(float(sens["lag_damping"].sel(root_offset=r0, a=0.5, zeta_a=0.5,
-                                                            alpha_m=0.03)), rel=1e-8)
-
-
-def test_root_offset_frame(sens):
-    out = s5.root_offset_frame(sens, CLAIMS)
-    assert len(out) == 27
-    cols = [c for c in out.columns if c.startswith("computed_percent_r0")]
-    assert len(cols) == sens.sizes["root_offset"]
-
-
-def test_fig_5_5_dataset_and_figure(tmp_path):
+def test_fig_5_5_dataset():
     ds = s5.fig_5_5(n_points=51)
     v = ds["lag_shape"]
     np.testing.assert_allclose(v.isel(x=-1), 1.0)
@@ -178,12 +145,3 @@ def test_fig_5_5_dataset_and_figure(tmp_path):
     mid = v.sel(x=0.5)
     assert float(mid.sel(blade="uniform_hingeless")) < float(mid.sel(blade="hart1")) < float(
         mid.sel(blade="rigid"))
-    fig = chapter5.draw({"fig_5_5": ds}, "5-5")
-    ax = fig.axes[0]
-    assert len(ax.get_lines()) == 3
-    assert "r/R" in ax.get_xlabel() and "lag deflection" in ax.get_ylabel().lower()
-    assert len(ax.get_legend().get_texts()) == 3
-    paths = save_figure(fig, tmp_path / "fig_5-5.png")
-    assert all(p.stat().st_size > 1000 for p in paths)
-    assert set(chapter5.FIGURES) == {"5-5"}
-    matplotlib.pyplot.close("all")

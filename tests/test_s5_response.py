@@ -1,20 +1,21 @@
-"""S5 part 2 study layer: trim datasets, absorber sweeps, waterbed FRF, tables, claims, figures."""
+"""S5 part 2 study layer: trim datasets, absorber sweeps, waterbed FRF, tables, claims."""
 
-import json
-import logging
+from pathlib import Path
 
-import matplotlib.pyplot as plt
 import numpy as np
+import pandas as pd
 import pytest
 import xarray as xr
 
+from rotorabs import rotors
 from rotorabs.claims import COLUMNS, load_thesis_claims
-from rotorabs.datasets import combine_complex, open_dataset, write_netcdf
-from rotorabs.figures import chapter5_response as fig5
+from rotorabs.datasets import combine_complex
 from rotorabs.models.blade import loads, trim
+from rotorabs.studies import s5_claims, s5_modes
 from rotorabs.studies import s5_response as s5
 
-CLAIMS = load_thesis_claims("data/thesis_claims.csv")
+CLAIMS_CSV = Path(__file__).resolve().parents[1] / "data" / "thesis_claims.csv"
+CLAIMS = load_thesis_claims(CLAIMS_CSV)
 SWEEP_KW = dict(zeta_a=0.3, alpha_m=(1e-6, 0.05), n_psi=36, n_r=11)
 
 
@@ -43,47 +44,11 @@ def hart_sweep(hart_trim):
     return s5.hart1_absorber_sweep(alpha_m=0.05, trim=hart_trim, n_elements=10, n_psi=36, n_r=11)
 
 
-def test_merge_sweeps_equals_one_sweep(bo_trim, bo_sweep, tmp_path, caplog):
-    """One job per absorber station (each with its baseline), merged: the single sweep over both
-    stations, also after the netCDF round trip of the workflow; the progress is logged per case."""
-    with caplog.at_level(logging.INFO, logger="rotorabs.job"):
-        slices = {"a_0p7": s5.bo105_absorber_sweep(a=0.7, trim=bo_trim, **SWEEP_KW),
-                  "a_0p5": s5.bo105_absorber_sweep(a=0.5, trim=bo_trim, **SWEEP_KW)}
-    progress = [r.getMessage() for r in caplog.records
-                if r.name == "rotorabs.job" and r.getMessage().startswith("case")]
-    assert len(progress) == 6 and progress[0].startswith("case 1/3") and "a=0.5 zeta_a=0.3 alpha_m=0.05" in progress[-1]
-    merged = s5.merge_sweeps(**slices)  # any order, any names
-    xr.testing.assert_identical(merged, bo_sweep)
-    assert json.loads(merged.attrs["sweep_config"])["a"] == [0.5, 0.7]
-    # through the files of the workflow
-    paths = {k: write_netcdf(v, tmp_path / f"{k}.nc") for k, v in slices.items()}
-    merged = s5.merge_sweeps(**{k: open_dataset(p) for k, p in paths.items()})
-    xr.testing.assert_allclose(merged, bo_sweep)
-    assert list(merged.a.values) == [0.5, 0.7] and list(merged.alpha_m.values) == [0.0, 1e-6, 0.05]
-    assert merged.config_hash == bo_sweep.config_hash
-    # slices split along alpha_m share the baseline: kept once
-    by_mass = {f"m{i}": s5.bo105_absorber_sweep(a=(0.5, 0.7), zeta_a=0.3, alpha_m=m, trim=bo_trim, n_psi=36, n_r=11)
-               for i, m in enumerate((1e-6, 0.05))}
-    xr.testing.assert_allclose(s5.merge_sweeps(**by_mass), bo_sweep)
-
-
-def test_merge_sweeps_rejects_inconsistent_slices(bo_trim, bo_sweep):
-    one = bo_sweep.sel(a=[0.5])
-    other = bo_sweep.sel(a=[0.7])
-    assert s5.merge_sweeps(only=bo_sweep).equals(bo_sweep)
-    bad = other.copy(deep=True)
-    bad["tip_lag"].loc[{"alpha_m": 0.0}] *= 1.01  # a baseline from elsewhere
-    with pytest.raises(ValueError, match="disagree"):
-        s5.merge_sweeps(x=one, y=bad.sel(a=[0.7]), z=other)
-    with pytest.raises(ValueError, match="trim_theta_75"):
-        s5.merge_sweeps(x=one, y=other.assign(trim_theta_75=other.trim_theta_75 + 0.1))
-    with pytest.raises(ValueError, match="cover"):
-        s5.merge_sweeps(x=one.sel(alpha_m=[0.0, 1e-6]), y=other)
-    with pytest.raises(ValueError, match="n_psi"):
-        cfg = json.loads(other.attrs["sweep_config"]) | {"n_psi": 72}
-        s5.merge_sweeps(x=one, y=other.assign_attrs(sweep_config=json.dumps(cfg)))
-    with pytest.raises(TypeError):
-        s5.merge_sweeps()
+def test_rotor_by_path_or_object(bo_trim, bo_sweep):
+    """The package rotor given by file path (as a workflow job does) or as a loaded Rotor: same datasets."""
+    xr.testing.assert_identical(s5.bo105_baseline_trim(rotor=rotors.path("bo105")), bo_trim)
+    sweep = s5.bo105_absorber_sweep(a=(0.5, 0.7), trim=bo_trim, rotor=rotors.load("bo105"), **SWEEP_KW)
+    xr.testing.assert_identical(sweep, bo_sweep)
 
 
 def test_trim_datasets(bo_trim, hart_trim):
@@ -192,29 +157,24 @@ def test_waterbed_frf():
 
 
 def test_percentages_and_claims(bo_trim, bo_sweep, hart_trim, hart_sweep):
-    frame = s5.percentages_frame(bo_sweep, CLAIMS, hart1_sweep=hart_sweep)
+    frame = s5.percentages_frame(bo_sweep, hart1_sweep=hart_sweep)
     assert {"key", "thesis", "computed", "difference", "claim"} <= set(frame.columns)
     row = frame.set_index("key").loc["root_drag_shear_case"]
     p = np.ptp(bo_sweep.root_drag_shear.sel(a=0.7, zeta_a=0.3).values, axis=-1)
     assert row.computed == pytest.approx(100 * (p[-1] / p[0] - 1), abs=0.01)
-    claims = s5.claims_part2(bo_trim, bo_sweep, hart_trim, hart_sweep, CLAIMS)
-    assert list(claims.columns) == COLUMNS
+    claims = pd.DataFrame(s5.claim_rows(bo_trim, bo_sweep, hart_trim, hart_sweep, CLAIMS_CSV), columns=COLUMNS)
     assert set(claims.status) <= {"reproduced", "differs"}
     s5_ids = set(CLAIMS.loc[CLAIMS.study == "S5", "id"])
-    part1 = {i for i in s5_ids if i.startswith(("S5.table5-3.", "S5.table5-5.", "S5.table5-6."))}
-    assert set(claims.id) == s5_ids - part1
+    structure = {i for i in s5_ids if i.startswith(("S5.table5-3.", "S5.table5-5.", "S5.table5-6.",
+                                                    "S5.stiffness_ratio.", "S5.constant_spring_static."))}
+    assert set(claims.id) == s5_ids - structure
     assert (claims.loc[claims.status == "differs", "note"].str.len() > 40).all()
-
-
-def test_figure_map_and_drawing(bo_sweep, hart_sweep):
-    assert len(fig5.FIGURES) == 122
-    assert fig5.FIGURES["5-26"]["kind"] == "root" and fig5.FIGURES["5-26"]["quantity"] == "drag_shear"
-    assert (fig5.FIGURES["5-26"]["a"], fig5.FIGURES["5-26"]["zeta_a"]) == (0.7, 0.3)
-    assert (fig5.FIGURES["5-113"]["kind"], fig5.FIGURES["5-113"]["quantity"]) == ("hub", 4)
-    assert fig5.FIGURES["5-114"]["dataset"] == "hart1_sweep" and fig5.FIGURES["5-125"]["quantity"] == 4
-    wb = s5.waterbed_frf(n_frequency=101, n_fine=51)
-    data = {"bo105_sweep": bo_sweep, "hart1_sweep": hart_sweep, "waterbed": wb}
-    for n in ("5-8", "5-17", "5-26", "5-71", "5-98", "5-107", "5-115", "5-121", "D-1", "D-2"):
-        f = fig5.draw(data, n)
-        assert f.axes
-        plt.close(f)
+    # the one S5 claims table: both parts, every claim computed
+    tables = s5_modes.table_5_5(n_elements=6), s5_modes.table_5_3_elastic(), s5_modes.table_5_6(n_elements=6)
+    table = s5_claims.claims(*tables, bo_trim, bo_sweep, hart_trim, hart_sweep, CLAIMS_CSV)
+    assert list(table.columns) == COLUMNS
+    assert list(table.id) == list(CLAIMS.loc[CLAIMS.study == "S5", "id"])
+    assert "not covered" not in set(table.status)
+    by = table.set_index("id")
+    assert by.loc["S5.table5-2.theta_75", "computed_value"] == pytest.approx(
+        float(bo_trim.computed.sel(quantity="theta_75")), rel=1e-3)

@@ -1,39 +1,46 @@
-"""Study SE (thesis Appendix E): lag-only HART I blade with the radial absorber under a tip force."""
+"""Study SE (thesis Appendix E): lag-only HART I blade with the radial absorber under a tip force
+(model and solvers :mod:`rotorabs.models.blade.lag_only`, study functions :mod:`rotorabs.studies.se`)."""
 
 from pathlib import Path
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
 from rotorabs.claims import load_thesis_claims
 from rotorabs.datasets import check_conventions
-from rotorabs.figures import appendix_e
+from rotorabs.models.blade import lag_only
 from rotorabs.studies import s5_modes, se
 
-CLAIMS = load_thesis_claims(Path(__file__).resolve().parents[1] / "data" / "thesis_claims.csv")
+CLAIMS_CSV = Path(__file__).resolve().parents[1] / "data" / "thesis_claims.csv"
+CLAIMS = load_thesis_claims(CLAIMS_CSV)
 F1, F2 = 1.5e-3, 5.0e-4
 PSI = np.linspace(0.0, 2.0 * np.pi, 37)
 
 
 @pytest.fixture(scope="module")
 def section():
-    return se._hart1_lag_only()[1]
+    return se._lag_only_section("hart1")[1]
 
 
 @pytest.fixture(scope="module")
-def nu():
-    return float(s5_modes.table_e_1(20)["frequency_per_rev"].sel(mode="lag1"))
+def te1():
+    return s5_modes.table_e_1(20)
+
+
+@pytest.fixture(scope="module")
+def nu(te1):
+    return float(te1["frequency_per_rev"].sel(mode="lag1"))
 
 
 @pytest.fixture(scope="module")
 def blades(section, nu):
-    return {wa: se.lag_only_blade(section, 20, nu_lag=nu, with_absorber=wa) for wa in (False, True)}
+    return {wa: lag_only.lag_only_blade(section, 20, nu_lag=nu, static_offset=se.STATIC_OFFSET, with_absorber=wa)
+            for wa in (False, True)}
 
 
 @pytest.fixture(scope="module")
-def ds():
-    return se.response()
+def ds(te1):
+    return se.response(te1)
 
 
 @pytest.fixture(scope="module")
@@ -44,11 +51,11 @@ def comparison():
 @pytest.mark.parametrize("with_absorber", [False, True])
 def test_three_root_load_methods_agree(blades, with_absorber):
     bl = blades[with_absorber]
-    res = se.solve_response(bl, F1, F2)
-    fs = se.force_summation(bl, res, F1, F2, PSI, [0.0])
-    fs_c = se.force_summation(bl, res, F1, F2, PSI, [0.0], centrifugal_only=True)
-    el_v, el_m = se.element_reactions(bl, res, F1, F2, PSI)
-    cs_v, cs_m = se.root_constraint(bl, res, F1, F2, PSI)
+    res = lag_only.solve_response(bl, F1, F2)
+    fs = lag_only.force_summation(bl, res, F1, F2, PSI, [0.0])
+    fs_c = lag_only.force_summation(bl, res, F1, F2, PSI, [0.0], centrifugal_only=True)
+    el_v, el_m = lag_only.element_reactions(bl, res, F1, F2, PSI)
+    cs_v, cs_m = lag_only.root_constraint(bl, res, F1, F2, PSI)
     scale_v, scale_m = np.abs(cs_v).max(), np.abs(cs_m).max()
     # shears: exact (all modes kept, free rows satisfied)
     np.testing.assert_allclose(fs["shear"][:, 0], cs_v, atol=1e-10 * scale_v)
@@ -60,17 +67,18 @@ def test_three_root_load_methods_agree(blades, with_absorber):
     np.testing.assert_allclose(fs["moment"][:, 0], cs_m, atol=0.03 * scale_m)
     # the reaction method also gives the internal loads: node by node equal to the force summation
     nodes = bl.system.beam.nodes[:-1]
-    fs_n = se.force_summation(bl, res, F1, F2, PSI, nodes)
+    fs_n = lag_only.force_summation(bl, res, F1, F2, PSI, nodes)
     np.testing.assert_allclose(el_v, fs_n["shear"], atol=1e-8 * scale_v)
 
 
 def test_vanishing_absorber_recovers_bare_blade(section, nu, blades):
-    tiny = se.lag_only_blade(section, 20, alpha_m=1e-8, nu_lag=nu, with_absorber=True)
-    bare = se.frequency_domain(blades[False], F1, F2).physical(PSI)
-    small = se.frequency_domain(tiny, F1, F2).physical(PSI)
+    tiny = lag_only.lag_only_blade(section, 20, alpha_m=1e-8, nu_lag=nu, static_offset=se.STATIC_OFFSET,
+                                   with_absorber=True)
+    bare = lag_only.frequency_domain(blades[False], F1, F2).physical(PSI)
+    small = lag_only.frequency_domain(tiny, F1, F2).physical(PSI)
     np.testing.assert_allclose(small[:, :-1], bare, atol=1e-7 * np.abs(bare).max())
-    sv, sm = se.root_constraint(tiny, se.frequency_domain(tiny, F1, F2), F1, F2, PSI)
-    bv, bm = se.root_constraint(blades[False], se.frequency_domain(blades[False], F1, F2), F1, F2, PSI)
+    sv, sm = lag_only.root_constraint(tiny, lag_only.frequency_domain(tiny, F1, F2), F1, F2, PSI)
+    bv, bm = lag_only.root_constraint(blades[False], lag_only.frequency_domain(blades[False], F1, F2), F1, F2, PSI)
     np.testing.assert_allclose(sv, bv, rtol=1e-6)
     np.testing.assert_allclose(sm, bm, rtol=1e-6)
 
@@ -78,27 +86,27 @@ def test_vanishing_absorber_recovers_bare_blade(section, nu, blades):
 @pytest.mark.parametrize("with_absorber", [False, True])
 def test_harmonic_balance_matches_frequency_domain(blades, with_absorber):
     bl = blades[with_absorber]
-    hb = se.solve_response(bl, F1, F2).physical(PSI)
-    fd = se.frequency_domain(bl, F1, F2).physical(PSI)
+    hb = lag_only.solve_response(bl, F1, F2).physical(PSI)
+    fd = lag_only.frequency_domain(bl, F1, F2).physical(PSI)
     np.testing.assert_allclose(hb, fd, atol=1e-9 * np.abs(fd).max())
     # a truncated modal basis (8 modes) stays close at the tip
-    hb8 = se.solve_response(bl, F1, F2, n_modes=8).physical(PSI)
+    hb8 = lag_only.solve_response(bl, F1, F2, n_modes=8).physical(PSI)
     np.testing.assert_allclose(hb8[:, bl.tip], fd[:, bl.tip], rtol=1e-3)
 
 
 def test_harmonic_balance_solves_the_time_domain_equations(blades):
     """Started from the harmonic-balance state at psi = 0, solve_ivp stays on the periodic orbit."""
     bl = blades[True]
-    res = se.solve_response(bl, F1, F2, n_modes=10)
+    res = lag_only.solve_response(bl, F1, F2, n_modes=10)
     p0, pd0 = res.modal(np.array([0.0]))[0], res.modal(np.array([0.0]), 1)[0]
-    psi, p, _ = se.integrate(bl, F1, F2, 2, np.concatenate([p0, pd0]), n_modes=10, points_per_rev=36)
+    psi, p, _ = lag_only.integrate(bl, F1, F2, 2, np.concatenate([p0, pd0]), n_modes=10, points_per_rev=36)
     np.testing.assert_allclose(p, res.modal(psi), atol=1e-7 * np.abs(p).max())
 
 
 def test_energy_balance(blades):
     """Work of the tip force per revolution = energy dissipated by the absorber damper."""
     bl = blades[True]
-    res = se.solve_response(bl, F1, F2)
+    res = lag_only.solve_response(bl, F1, F2)
     psi = np.linspace(0.0, 2.0 * np.pi, 256, endpoint=False)
     qd = res.physical(psi, 1)
     work = np.mean((F1 + F2 * np.sin(psi)) * qd[:, bl.tip])
@@ -107,7 +115,7 @@ def test_energy_balance(blades):
     np.testing.assert_allclose(work, dissipated, rtol=1e-9)
     # without the absorber nothing is dissipated: the force does no net work
     bare = blades[False]
-    qd0 = se.solve_response(bare, F1, F2).physical(psi, 1)
+    qd0 = lag_only.solve_response(bare, F1, F2).physical(psi, 1)
     assert abs(np.mean((F1 + F2 * np.sin(psi)) * qd0[:, bare.tip])) < 1e-12
 
 
@@ -138,18 +146,26 @@ def test_dataset_layout_and_units(ds, comparison):
     assert float(ds["tip_force_sine"]) > 0
     # mode shapes normalised to the tip
     np.testing.assert_allclose(ds["mode_shape"].isel(r=-1).values, 1.0)
-    np.testing.assert_allclose(float(ds["stiffness_ratio"]), 15.5, atol=0.1)
+    # closed form of the tuned absorber (alpha_f = 1): k_static / k_dynamic = (a + x_s) / x_s / (1 + nu_lag^2)
+    x_s, nu_lag = se.STATIC_OFFSET, float(ds["nu_lag"])
+    np.testing.assert_allclose(float(ds["stiffness_ratio"]), (0.5 + x_s) / x_s / (1.0 + nu_lag**2), rtol=1e-12)
 
 
-def test_root_axial_increase_claim(ds, comparison):
-    """Thesis E.9.3: about +6 % root axial force with the absorber; computed +6.45 % (added mass)."""
+def test_root_axial_increase_claim(ds, te1, section):
+    """Thesis E.9.3: about +6 % root axial force with the absorber (mass added to the blade)."""
     inc = float(ds["root_axial_increase"])
-    np.testing.assert_allclose(inc, 6.45, atol=0.01)
-    print(f"root axial increase {inc:.3f} % vs thesis 6 %: difference {inc - 6:+.3f} points")
-    te1 = s5_modes.table_e_1(20)
-    table = se.claims(ds, te1, CLAIMS)
+    # closed form: the absorber's centrifugal force alpha_m M_b (a + x_s) over the blade's int m x dx
+    blade = section.mass_moment(0, lower=section.x[0])
+    # (the dataset's mean runs over psi = 0 ... 360 deg, endpoint included: the 1/rev part leaves ~1e-4)
+    np.testing.assert_allclose(inc, 100 * 0.05 * blade * (0.5 + se.STATIC_OFFSET) / section.mass_moment(1), rtol=5e-4)
+    table = se.claims(ds, te1, CLAIMS_CSV)  # the workflow passes the claims CSV path
     row = table.set_index("id").loc["SE.root_axial.increase"]
     assert row["status"] == "reproduced"
+    by = table.set_index("id")
+    assert (by.loc[by.index.str.startswith("SE.tableE-1."), "status"] == "reproduced").all()
+    nu = float(te1["frequency_per_rev"].sel(mode="lag1"))
+    assert float(by.loc["SE.stiffness_ratio", "computed_value"]) == pytest.approx(
+        (0.525 / 0.025) / (1 + nu**2), rel=1e-3)
     assert set(table["id"]) == set(CLAIMS.loc[CLAIMS["study"] == "SE", "id"])
     assert (table["status"] != "not covered").all()
 
@@ -163,9 +179,6 @@ def test_rigid_and_stiff_elastic_blade_agree(comparison):
     np.testing.assert_allclose(comparison["damping"].values[1], comparison["damping"].values[0], rtol=1e-3)
 
 
-def test_every_figure_draws(ds, comparison):
-    assert list(appendix_e.FIGURES) == [f"E-{n}" for n in range(3, 15)]
-    for number in appendix_e.FIGURES:
-        fig = appendix_e.draw({"response": ds, "comparison": comparison}, number)
-        assert fig.axes and fig.axes[0].lines
-        plt.close(fig)
+def test_response_takes_the_tuning_from_table_e_1(te1):
+    with pytest.raises(ValueError, match="elements"):
+        se.response(te1, n_elements=10)

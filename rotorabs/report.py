@@ -4,7 +4,12 @@ It shows every reproduced thesis figure and table in thesis order with its capti
 the parameters behind it and the dataset it came from; the claims scorecard (every
 row of the thesis claims, ``not covered`` where no study computes it yet) with a
 summary per study and status; and the known inconsistencies of the thesis with the
-evidence computed from the rotor data.
+evidence the studies computed.
+
+:func:`build` is the entry point: it is given every input (figure and table lists, claims
+tables, captions, rotor files, datasets) and writes the page and the scorecard CSV. The report
+computes no physics: every number on the page comes from a dataset, a table, a rotor file or
+the thesis claims.
 """
 
 from __future__ import annotations
@@ -28,6 +33,8 @@ ROTORS = ("bo105", "afdd", "hart1")
 """Rotor names :func:`build` needs in ``rotors`` (the inconsistency statements and evidence)."""
 DATASETS = ("s6_nonlinear_spring", "s3_baseline", "s5_table_5-5")
 """Dataset names :func:`build` needs in ``datasets`` (the inconsistency evidence)."""
+TABLES = ("5-5", "E-1")
+"""Table numbers :func:`build` needs in ``tables`` (their ``rcas_hz`` column is inconsistency evidence)."""
 _ORDER = {c: i for i, c in enumerate("123456789ABCDE")}
 
 
@@ -93,7 +100,7 @@ def _scalar(ds: xr.Dataset, variable: str) -> str:
 
 def _rcas_lag1(tables: list[dict], number: str) -> str:
     """The RCAS first lag frequency of the report table ``number`` (its ``rcas_hz`` column)."""
-    frame = pd.read_csv(next(t["csv"] for t in tables if t["number"] == number)).set_index("mode")
+    frame = pd.read_csv({t["number"]: t["csv"] for t in tables}[number]).set_index("mode")
     hz = frame.loc["lag1", "rcas_hz"]
     return "not quoted in the thesis claims" if pd.isna(hz) else f"{hz:g} Hz"
 
@@ -153,12 +160,16 @@ def _context(values: dict) -> str:
     return "; ".join(f"{k} = {v}" for k, v in values.items())
 
 
-def _figure_caption(module, number: str, captions: pd.DataFrame) -> tuple[str, str]:
-    match = captions[(captions["kind"] == "figure") & (captions["number"] == number)]
-    title = match["caption"].iloc[0] if len(match) else ""
+def _figure_caption(module, number: str, titles: dict) -> tuple[str, str]:
+    """Thesis caption of figure ``number`` (``titles``: number -> caption) and the parameters of its
+    spec in the family module's ``FIGURES``.
+
+    ``module`` is the imported figure family (``rotorabs.figures.<family>``); Python caches the import,
+    so the page pays the family modules' matplotlib import once (about 0.5 s), not per figure.
+    """
     spec = {k: v for k, v in getattr(module, "FIGURES", {}).get(number, {}).items() if k not in ("kind", "dataset")}
     params = ", ".join(f"{k} = {v:g}" if isinstance(v, int | float) else f"{k} = {v}" for k, v in spec.items())
-    return title, params
+    return titles.get(number, ""), params
 
 
 def _image(path) -> str:
@@ -212,9 +223,10 @@ def render(figures: list[dict], tables: list[dict], card: pd.DataFrame, captions
              "<a href='#scorecard'>Claims scorecard</a><a href='#inconsistencies'>Known inconsistencies</a></nav>",
              "<h2 id='summary'>Claims scorecard: summary</h2>", summary(card).to_html(),
              "<h2 id='figures'>Figures</h2>"]
+    figure_captions = captions[captions["kind"] == "figure"]
+    titles = dict(zip(figure_captions["number"], figure_captions["caption"]))
     for fig in sorted(figures, key=lambda f: thesis_order(f["number"])):
-        module = importlib.import_module(fig["module"])
-        title, params = _figure_caption(module, fig["number"], captions)
+        title, params = _figure_caption(importlib.import_module(fig["module"]), fig["number"], titles)
         parts.append(f"<figure id='fig_{fig['number']}'>{_image(fig['png'])}<figcaption><b>Figure "
                      f"{fig['number']}</b>: {html.escape(title)}" + (f" ({html.escape(params)})" if params else "")
                      + f"<br><span class='src'>study parameters: {html.escape(_context(fig.get('context', {})))}"
@@ -243,8 +255,7 @@ def build(figures: list[dict], tables: list[dict], claims: dict, thesis_claims, 
 
     figures : dicts ``{number, module, png, dataset, context}`` as :func:`render` takes them; ``png`` a
         file the page embeds as it is.
-    tables : dicts ``{number, caption, csv, dataset}``; Tables ``5-5`` and ``E-1`` must be among them
-        (their ``rcas_hz`` column is inconsistency evidence).
+    tables : dicts ``{number, caption, csv, dataset}``, among them every number of :data:`TABLES`.
     claims : study name -> its claims table (CSV path or DataFrame, columns of
         :data:`rotorabs.claims.COLUMNS`).
     thesis_claims : the thesis claims (CSV path or DataFrame, :func:`rotorabs.claims.load_thesis_claims`).
@@ -253,11 +264,13 @@ def build(figures: list[dict], tables: list[dict], claims: dict, thesis_claims, 
         name of :data:`ROTORS`.
     datasets : dataset name -> netCDF path or :class:`xarray.Dataset`, for every name of :data:`DATASETS`.
 
-    Reads nothing it is not given; a missing rotor or dataset name raises ``KeyError``.
+    Reads nothing it is not given; a missing rotor, dataset or table raises ``KeyError`` naming it.
     """
     from rotorabs import __version__
 
-    missing = [n for n in ROTORS if n not in rotors] + [n for n in DATASETS if n not in datasets]
+    given_tables = {t["number"] for t in tables}
+    missing = ([n for n in ROTORS if n not in rotors] + [n for n in DATASETS if n not in datasets]
+               + [f"table {n}" for n in TABLES if n not in given_tables])
     if missing:
         raise KeyError(f"report inputs missing: {', '.join(missing)}")
     thesis = load_thesis_claims(thesis_claims)

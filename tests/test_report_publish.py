@@ -148,8 +148,8 @@ def test_build_writes_the_page_and_the_scorecard(tmp_path):
 def test_build_names_missing_inputs(tmp_path):
     loaded, datasets, tables = report_inputs(tmp_path)
     del datasets["s3_baseline"], loaded["hart1"]
-    with pytest.raises(KeyError, match="hart1, s3_baseline"):
-        report.build([], tables, {}, THESIS, CAPTIONS, loaded, datasets, tmp_path / "r.html", tmp_path / "c.csv")
+    with pytest.raises(KeyError, match="hart1, s3_baseline, table E-1"):
+        report.build([], tables[:1], {}, THESIS, CAPTIONS, loaded, datasets, tmp_path / "r.html", tmp_path / "c.csv")
 
 
 def test_check_dataset_refuses_paths_and_missing_units():

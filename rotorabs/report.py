@@ -160,14 +160,19 @@ def _context(values: dict) -> str:
     return "; ".join(f"{k} = {v}" for k, v in values.items())
 
 
+_DRAWING_KEYS = ("kind", "dataset", "title", "ylabel", "quantity", "marks")
+"""Keys of a ``FIGURES`` spec that say how to draw (panel kind, dataset key, axis text, curve index,
+markers), not which case the figure shows; the caption leaves them out."""
+
+
 def _figure_caption(module, number: str, titles: dict) -> tuple[str, str]:
-    """Thesis caption of figure ``number`` (``titles``: number -> caption) and the parameters of its
-    spec in the family module's ``FIGURES``.
+    """Thesis caption of figure ``number`` (``titles``: number -> caption) and the case parameters of
+    its spec in the family module's ``FIGURES`` (without :data:`_DRAWING_KEYS`).
 
     ``module`` is the imported figure family (``rotorabs.figures.<family>``); Python caches the import,
     so the page pays the family modules' matplotlib import once (about 0.5 s), not per figure.
     """
-    spec = {k: v for k, v in getattr(module, "FIGURES", {}).get(number, {}).items() if k not in ("kind", "dataset")}
+    spec = {k: v for k, v in getattr(module, "FIGURES", {}).get(number, {}).items() if k not in _DRAWING_KEYS}
     params = ", ".join(f"{k} = {v:g}" if isinstance(v, int | float) else f"{k} = {v}" for k, v in spec.items())
     return titles.get(number, ""), params
 

@@ -16,6 +16,7 @@ from PIL import Image
 from rotorabs import publish, report, rotors
 from rotorabs.claims import claim_row, load_thesis_claims
 from rotorabs.datasets import finalize, variable, write_netcdf
+from rotorabs.figures import s2_modal
 
 REPO = Path(__file__).resolve().parents[1]
 THESIS = load_thesis_claims(REPO / "data/thesis_claims.csv")
@@ -137,6 +138,8 @@ def test_build_writes_the_page_and_the_scorecard(tmp_path):
         caption = CAPTIONS.query("kind == 'figure' and number == @n")["caption"].iloc[0]
         block = page[page.index(f"id='fig_{n}'"):]
         assert html.escape(caption) in block[:block.index("</figure>")]
+    spec = s2_modal.FIGURES["2-4"]  # the case the figure shows, as its family module draws it
+    assert f"(a = {spec['a']:g}, zeta_a = {spec['zeta_a']:g})" in page
     assert 'src="http' not in page and "<link" not in page
     assert "R = 20 ft" in html.unescape(page)
     # the summary table: per-study counts equal the claims tables' status counts

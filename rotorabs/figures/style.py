@@ -1,4 +1,8 @@
-"""Shared figure styling and saving (PNG and PDF side by side)."""
+"""Shared figure styling, lookup and saving, used by every figure family module.
+
+Importing this module selects the Agg backend and sets the rcParams all figures share. Lengths
+and sizes here are matplotlib's (inches, points); figure data keep the units of their datasets.
+"""
 
 from __future__ import annotations
 
@@ -20,30 +24,62 @@ plt.rcParams.update(
         "axes.grid": True,
         "grid.alpha": 0.3,
         "legend.fontsize": 8,
-        "pdf.fonttype": 42,
+        # Type-3 fonts: the same DejaVu glyph outlines as TrueType embedding, written in half the
+        # time (no TrueType subsetting); see docs/figures.md for the measurements
+        "pdf.fonttype": 3,
         "svg.hashsalt": "rotorabs",
     }
 )
 
-# metadata that would otherwise change every run (creation dates) is dropped
-_PNG_METADATA = {"Software": None}
-_PDF_METADATA = {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None}
+A_ZETA_CASES = [(a, z) for z in (0.3, 0.5, 0.7) for a in (0.3, 0.5, 0.7)]
+"""``(a, zeta_a)`` of the thesis' nine-case figure series (Chapters 2, 4, 5): ``zeta_a`` outer, ``a`` inner."""
+
+PNG_COMPRESS_LEVEL = 1
+"""zlib level of the PNGs: level 1 is ~10 % larger than the default 6 and saves ~15 % of the PNG time."""
+
+# per format: savefig keywords; metadata that would change every run (dates, versions) is dropped
+_SAVE = {
+    "png": {"metadata": {"Software": None}, "pil_kwargs": {"compress_level": PNG_COMPRESS_LEVEL}},
+    "pdf": {"metadata": {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None}},
+}
 
 
-def save_figure(fig, path) -> list[Path]:
-    """Save ``fig`` as ``<stem>.png`` and ``<stem>.pdf`` (``path`` may carry either suffix)."""
-    stem = Path(path).with_suffix("")
-    stem.parent.mkdir(parents=True, exist_ok=True)
-    png, pdf = stem.with_suffix(".png"), stem.with_suffix(".pdf")
-    for target, fmt, meta in ((png, "png", _PNG_METADATA), (pdf, "pdf", _PDF_METADATA)):
-        with atomic_path(target) as tmp:
-            fig.savefig(tmp, format=fmt, metadata=meta)
-    plt.close(fig)
-    return [png, pdf]
+def save_figure(fig, stem, formats=("png", "pdf"), dpi=150) -> list[Path]:
+    """Write ``fig`` as ``<stem>.<ext>`` for each of ``formats`` (``"png"``, ``"pdf"``), then close it.
+
+    Each file is written atomically (:func:`rotorabs.datasets.atomic_path`) and byte-deterministic:
+    the same figure saved twice gives identical bytes. ``dpi`` (dots per inch) applies to the PNG.
+    A suffix of ``stem`` naming one of ``formats`` is dropped (``fig_2-4.png`` and ``fig_2-4`` are the
+    same stem). Returns the paths written, in the order of ``formats``.
+    """
+    unknown = set(formats) - set(_SAVE)
+    if unknown:
+        raise ValueError(f"unsupported figure formats {sorted(unknown)}; supported: {sorted(_SAVE)}")
+    stem = Path(stem)
+    if stem.suffix.lstrip(".") in formats:
+        stem = stem.with_suffix("")
+    paths = []
+    try:
+        for fmt in formats:
+            path = stem.parent / f"{stem.name}.{fmt}"
+            with atomic_path(path) as tmp:
+                fig.savefig(tmp, format=fmt, dpi=dpi, **_SAVE[fmt])
+            paths.append(path)
+    finally:
+        plt.close(fig)
+    return paths
+
+
+def figure_spec(figures: dict, number: str, module: str) -> dict:
+    """The spec of figure ``number`` in ``figures`` (a family's ``FIGURES``); a KeyError names it otherwise."""
+    try:
+        return dict(figures[number])
+    except KeyError:
+        raise KeyError(f"figure {number!r} is not drawn by {module} (its figures: {', '.join(figures)})") from None
 
 
 def panel_label(ax, text: str) -> None:
-    """Thesis-style panel caption ``(a)``/``(b)`` under an axis."""
+    """Thesis-style panel caption ``(a)``/``(b)`` over an axis."""
     ax.set_title(text, fontsize=9, loc="left")
 
 
@@ -53,8 +89,16 @@ def case_title(**values):
     return ", ".join(f"${names[k]}$ = {v:g}" for k, v in values.items())
 
 
+def series_colours(n):
+    """``n`` viridis colours for a series of curves (e.g. one per ``alpha_m``): dark first, light last."""
+    return plt.cm.viridis(np.linspace(0.0, 0.85, n))
+
+
 def label_swaps(frequency, threshold=0.02):
-    """Indices ``i`` where the labelled curve jumps between branches from point ``i-1`` to ``i``."""
+    """Indices ``i`` where the labelled curve jumps between branches from point ``i-1`` to ``i``.
+
+    ``threshold`` is in the unit of ``frequency`` (per rev for the nondimensional models).
+    """
     return np.flatnonzero(np.abs(np.diff(frequency)) > threshold) + 1
 
 

@@ -1,15 +1,16 @@
-"""Chapter 3 figures (Figs 3-3 ... 3-21) drawn from the S3 datasets.
+"""Thesis Figs 3-3 ... 3-21: ground resonance, modal frequencies (Hz) and decay rates (1/s) vs RPM.
 
-``draw(datasets, number)`` takes ``{"sweep": ..., "baseline": ...}`` (the
-:func:`rotorabs.studies.s3.rpm_sweep` datasets of the absorber cases and of the
-rotor without absorber). Baseline curves are black, as in the thesis.
+Drawn from ``datasets = {"sweep": ..., "baseline": ...}``, the :func:`rotorabs.studies.s3.rpm_sweep`
+datasets of the absorber cases and of the rotor without absorber (dimensional: rotor speed in
+RPM). Fig 3-3 is the baseline alone; Figs 3-4 ... 3-21 one absorber case each against the
+baseline (black, as in the thesis).
 """
 
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
 
-from rotorabs.figures.style import case_title, panel_label
+from rotorabs.figures.style import case_title, figure_spec, panel_label
 
 _CASES = [(a, z, m) for z in (0.3, 0.5) for a in (0.3, 0.5, 0.7) for m in (0.01, 0.03, 0.05)]
 FIGURES = {"3-3": {"kind": "baseline"},
@@ -99,8 +100,8 @@ def case_figure(sweep, baseline, a, zeta_a, alpha_m):
 
 
 def draw(datasets: dict, number: str):
-    """Thesis figure ``number`` from ``{"sweep", "baseline"}``."""
-    spec = dict(FIGURES[number])
+    """Thesis figure ``number`` (3-3 ... 3-21) from ``{"sweep", "baseline"}`` (3-3 needs only the baseline)."""
+    spec = figure_spec(FIGURES, number, __name__)
     if spec.pop("kind") == "baseline":
         return baseline_figure(datasets["baseline"])
     return case_figure(datasets["sweep"], datasets["baseline"], **spec)

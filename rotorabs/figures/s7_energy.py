@@ -1,13 +1,16 @@
-"""Section 7.2.3 figures (energy harvesting) drawn from the S7 datasets. None is a thesis figure.
+"""Section 7.2.3 figures (energy harvesting), none a thesis figure: ``7-energy-cycle``, ``7-power-map``.
 
-:data:`FIGURES` maps a figure id to its kind; :func:`draw` takes
-``datasets = {"energy", "power_map"}`` (those it needs).
+Drawn from ``datasets = {"energy": ..., "power_map": ...}``: the :func:`rotorabs.studies.s7.energy`
+dataset (dimensional: absorber displacement in ft, drawn in in; damper force in lbf; energy in
+ft-lb; power in W) and the :func:`rotorabs.studies.s7.power_map` dataset (power in W vs ``alpha_f``).
 """
 
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
+
+from rotorabs.figures.style import figure_spec
 
 FIGURES = {
     "7-energy-cycle": {"kind": "cycle"},
@@ -63,8 +66,8 @@ def power_map_figure(ds):
 
 
 def draw(datasets: dict, number: str):
-    """Figure ``number`` of :data:`FIGURES` from ``{"energy", "power_map"}``."""
-    kind = FIGURES[number]["kind"]
+    """Figure ``number`` of :data:`FIGURES` from ``{"energy", "power_map"}`` (the one it needs)."""
+    kind = figure_spec(FIGURES, number, __name__)["kind"]
     if kind == "cycle":
         return cycle_figure(datasets["energy"])
     return power_map_figure(datasets["power_map"])

@@ -1,20 +1,17 @@
-"""Chapter 5 figures drawn from the S5 datasets (part 1: the elastic blade's modes).
+"""Thesis Fig 5-5: fundamental lag mode shapes of the elastic (BO-105-type, HART I) and rigid blades.
 
-``FIGURES`` maps a thesis figure number to what it shows; :func:`draw` returns the
-matplotlib Figure for a number, taking the datasets it needs from ``datasets``
-(``"fig_5_5"``: :func:`rotorabs.studies.s5_modes.fig_5_5`).
+Drawn from ``datasets["fig_5_5"]``, the :func:`rotorabs.studies.s5_modes.fig_5_5` dataset (radial
+station ``x = r/R``, lag shape normalised to a unit tip deflection).
 """
 
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
 
-from rotorabs.figures import style  # noqa: F401  (rcParams, Agg backend)
+from rotorabs.figures.style import figure_spec
 
-FIGURES = {
-    "5-5": {"kind": "lag_shape", "dataset": "fig_5_5"},
-}
-"""Thesis figure number -> kind and the dataset it is drawn from."""
+FIGURES = {"5-5": {}}
+"""Thesis figure number -> parameters (none)."""
 
 _LABELS = {
     "uniform_hingeless": ("Hingeless, uniform stiffness (BO-105-type)", "-"),
@@ -41,8 +38,6 @@ def lag_shape_figure(shapes):
 
 
 def draw(datasets: dict, number: str):
-    """Thesis figure ``number`` from the S5 datasets (``{"fig_5_5": ...}``)."""
-    spec = FIGURES[number]
-    if spec["kind"] == "lag_shape":
-        return lag_shape_figure(datasets[spec["dataset"]])
-    raise KeyError(number)
+    """Thesis figure ``number`` (5-5) from ``{"fig_5_5": dataset}``."""
+    figure_spec(FIGURES, number, __name__)
+    return lag_shape_figure(datasets["fig_5_5"])

@@ -89,13 +89,13 @@ def _claims_with(thesis_claims: pd.DataFrame, prefix: str) -> pd.DataFrame:
     return thesis_claims[thesis_claims["id"].str.startswith(prefix)]
 
 
-def _pending(study: str, variable: str, dataset: str) -> str:
-    return f"not computed yet: study {study} is to add `{variable}` to {dataset}"
-
-
-def _scalar(ds: xr.Dataset, variable: str) -> str:
-    """A scalar variable of ``ds`` with its units attribute, e.g. ``0.0367 kg m2``."""
-    return f"{float(ds[variable]):.4g} {ds[variable].attrs['units']}"
+def _computed(datasets: dict, name: str, variable: str, study: str, text: str) -> str:
+    """``text`` and the scalar ``variable`` of dataset ``name`` with its units (``... 0.0367 kg m2``), or,
+    while the dataset lacks it, which study is to add it."""
+    ds = datasets[name]
+    if variable not in ds:
+        return f"not computed yet: study {study} is to add `{variable}` to {name}"
+    return f"{text} {float(ds[variable]):.4g} {ds[variable].attrs['units']}"
 
 
 def _rcas_lag1(tables: list[dict], number: str) -> str:
@@ -127,8 +127,6 @@ def inconsistencies(rotors: dict, datasets: dict, tables: list[dict], thesis_cla
     prefix = "S5.constant_spring_static."
     quoted = _claims_with(thesis_claims, prefix)
     chapter_6 = thesis_claims.set_index("id").loc["S6.constant_spring.static"]
-    c1 = datasets["s3_baseline"]
-    c5 = datasets["s5_table_5-5"]
     return [
         {"where": "Section 5.8.1.2 vs Chapter 6",
          "statement": "constant-spring static deflections of about "
@@ -141,14 +139,12 @@ def inconsistencies(rotors: dict, datasets: dict, tables: list[dict], thesis_cla
         {"where": "Table C-1",
          "statement": f"blade mass {_rotor_value(afdd, 'blade_mass')}, flap inertia "
                       f"{_rotor_value(afdd, 'flap_inertia')}, Lock number {_rotor_value(afdd, 'lock_number')}",
-         "evidence": ("a uniform blade of that mass from e to R has a flap inertia of "
-                      + _scalar(c1, "uniform_blade_flap_inertia")) if "uniform_blade_flap_inertia" in c1
-         else _pending("S3", "uniform_blade_flap_inertia", "s3_baseline")},
+         "evidence": _computed(datasets, "s3_baseline", "uniform_blade_flap_inertia", "S3",
+                               "a uniform blade of that mass from e to R has a flap inertia of")},
         {"where": "Tables C-4, C-5",
          "statement": f"HART I blade mass {_rotor_value(hart1, 'blade_mass')}",
-         "evidence": ("the integral of the Table C-5 mass distribution from r = 0 to R is "
-                      + _scalar(c5, "blade_mass_integral")) if "blade_mass_integral" in c5
-         else _pending("S5", "blade_mass_integral", "s5_table_5-5")},
+         "evidence": _computed(datasets, "s5_table_5-5", "blade_mass_integral", "S5",
+                               "the integral of the Table C-5 mass distribution from r = 0 to R is")},
         {"where": "Tables 5-5, E-1",
          "statement": "RCAS first lag frequency",
          "evidence": f"{_rcas_lag1(tables, '5-5')} in Table 5-5, {_rcas_lag1(tables, 'E-1')} in Table E-1"},
@@ -267,7 +263,8 @@ def build(figures: list[dict], tables: list[dict], claims: dict, thesis_claims, 
     captions : the thesis captions (CSV path or DataFrame with ``kind, number, caption``).
     rotors : rotor name -> rotor file path, its mapping or a :class:`rotorabs.rotors.Rotor`, for every
         name of :data:`ROTORS`.
-    datasets : dataset name -> netCDF path or :class:`xarray.Dataset`, for every name of :data:`DATASETS`.
+    datasets : dataset name -> netCDF path or :class:`xarray.Dataset`, for every name of :data:`DATASETS`
+        (other names are not opened).
 
     Reads nothing it is not given; a missing rotor, dataset or table raises ``KeyError`` naming it.
     """

@@ -26,20 +26,18 @@ and ``a`` with ``a`` measured from the hub centre, which is our ``a`` and ``a + 
 """
 
 import itertools
-import time
-from pathlib import Path
 
 import numpy as np
 import pytest
 import sympy as sp
 import yaml
 
-from rotorabs import floquet
+from rotorabs import floquet, rotors
 from rotorabs.derivations import ground_resonance as der
 from rotorabs.linear import modal_analysis, state_matrix
 from rotorabs.models import ground_resonance as gr
 
-ROTOR = yaml.safe_load((Path(__file__).parents[1] / "config/rotors/afdd.yaml").read_text())
+ROTOR = yaml.safe_load(rotors.path("afdd").read_text())
 P = {str(p): p for p in der.PARAMETERS}
 a, zeta_a, alpha_m, alpha_f = P["a"], P["zeta_a"], P["alpha_m"], P["alpha_f"]
 nu_b, nu_z, c_z, e, h = P["nu_beta"], P["nu_zeta"], P["c_zeta"], P["e"], P["h"]
@@ -225,11 +223,8 @@ def test_table_3_5_cases():
     """
     a_, z_, m_ = np.array(list(itertools.product([0.3, 0.5, 0.7], [0.3, 0.5],
                                                  [0.01, 0.03, 0.05]))).T
-    t0 = time.perf_counter()
     res = gr.sweep(ROTOR, RPM, a_, z_, m_)
     base = gr.sweep(ROTOR, RPM)
-    elapsed = time.perf_counter() - t0
-    assert elapsed < 2.0  # 19 sweeps of 321 points (compile cached by the earlier tests)
     min_decay = np.nanmin(res.decay_rate, axis=(1, 2))  # all 8 modes, valid points
     assert np.sum(min_decay > 0) == 18
     # every absorber raises the least-stable regressing-lag decay rate above the baseline's

@@ -22,7 +22,7 @@ def test_derivation_gives_thesis_eq_2_16():
     assert sp.simplify(d["f"] - sp.Matrix([0, a])) == sp.zeros(2, 1)  # static centrifugal load
 
 
-def test_compiled_matrices_broadcast_like_numpy():
+def test_matrices_broadcast_like_numpy():
     M, C, K = model.matrices(np.array([0.3, 0.7])[:, None], 0.3, np.array([0.01, 0.05]), 1.0, 0.7)
     assert M.shape == C.shape == K.shape == (2, 2, 2, 2)
     np.testing.assert_allclose(M[1, 1, 0, 0], 1 + 3 * 0.05 * 0.49)

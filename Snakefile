@@ -1,7 +1,7 @@
 # rotorabs: the thesis' study matrix as cached Snakemake jobs.
-# Default target: every dataset, figure and table defined so far.
-#   snakemake --cores 2                              full reproduction (config/config.yaml)
-#   snakemake --cores 2 --configfile config/test.yaml   coarse grids (tests)
+#   snakemake --cores 2                                  full reproduction (config/config.yaml)
+#   snakemake --cores 2 --configfile config/test.yaml    coarse grids, merged onto the default
+#   snakemake --list-rules                               every rule with what it does
 
 from snakemake.utils import min_version
 
@@ -13,19 +13,49 @@ include: "workflow/rules/s2.smk"
 include: "workflow/rules/s3.smk"
 include: "workflow/rules/s4.smk"
 include: "workflow/rules/s5.smk"
-include: "workflow/rules/s6_s7.smk"
+include: "workflow/rules/s5_response.smk"
+include: "workflow/rules/se.smk"
+include: "workflow/rules/s6.smk"
+include: "workflow/rules/s7.smk"
+
+
+STUDY_TARGETS = [*S2_TARGETS, *S3_TARGETS, *S4_TARGETS, *S5_TARGETS, *SE_TARGETS, *S6_TARGETS, *S7_TARGETS]
+
+
+include: "workflow/rules/figures.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/publish.smk"
-include: "workflow/rules/jobs.smk"
+
+
+localrules:
+    all,
+    s2_table_5_3_files,
+    s2_claims,
+    s3_stability_table,
+    s3_claims,
+    s4_sensitivity_files,
+    s4_claims,
+    s5_table_5_5_files,
+    s5_table_5_3_elastic_files,
+    s5_table_5_6_files,
+    s5_root_offset_files,
+    s5_table_5_2_files,
+    s5_table_5_4_files,
+    s5_percentages_files,
+    s5_claims,
+    se_table_e_1_files,
+    se_claims,
+    s6_claims,
+    s7_claims,
 
 
 rule all:
+    """Everything: every study dataset, table, figure family, the report and the publish bundle."""
     input:
-        S2_TARGETS,
-        S3_TARGETS,
-        S4_TARGETS,
-        S5_TARGETS,
-        S6_S7_TARGETS,
+        STUDY_TARGETS,
         REPORT_TARGETS,
         PUBLISH_TARGETS,
     default_target: True
+
+
+check_rule_calls(workflow.rules)

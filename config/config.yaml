@@ -3,6 +3,16 @@
 # Grids given as {start, stop, num} are evenly spaced, end points included.
 
 thesis_claims: data/thesis_claims.csv   # the thesis' numbers with stable ids (copy of shared/claims.csv)
+thesis_captions: data/thesis_captions.csv   # the thesis' figure and table captions (for the report)
+
+rotors:             # rotor data files (every value with its source); point one at your own file to change a rotor
+  afdd: rotorabs/rotors/afdd.yaml     # AFDD rotor-body ground-resonance model, thesis Table C-1 (S3)
+  bo105: rotorabs/rotors/bo105.yaml   # BO-105-type hingeless rotor, thesis Tables C-2, C-3 (S5, S6, S7)
+  hart1: rotorabs/rotors/hart1.yaml   # HART I rotor, thesis Tables C-4...C-7 (S5, SE)
+
+figure_files:       # how figures are written: formats (png, pdf, svg) and PNG resolution
+  formats: [png, pdf]
+  dpi: 150
 
 s2:
   # Chapter 2: rigid blade + radial absorber, 2 dof, nondimensional (time by 1/Omega, lengths by R)
@@ -22,7 +32,10 @@ s2:
   table_5_3:
     nu_zeta_chapter_2: 0.7            # the Chapter-2 value, reported alongside the justified one
     identify_bounds: [0.6, 0.85]      # search interval (/rev) for the least-squares nu_zeta
-  figures: ["2-4", "2-5", "2-6", "2-7", "2-8", "2-9", "2-10", "2-11", "2-12", "2-13", "2-14", "2-15", "2-16", "2-17", "2-18", "2-19", "2-20", "2-21", "2-22", "2-23", "2-24"]   # thesis figures to draw (rotorabs.figures.chapter2.FIGURES)
+  figures:         # figure family (one job, rotorabs.figures module) -> thesis figures it draws
+    s2_modal: ["2-4", "2-5", "2-6", "2-7", "2-8", "2-9", "2-10", "2-11", "2-12"]
+    s2_frf: ["2-13", "2-14", "2-15"]
+    s2_amplitude: ["2-16", "2-17", "2-18", "2-19", "2-20", "2-21", "2-22", "2-23", "2-24"]
 
 s4:
   # Chapter 4: radial absorber vs embedded chordwise inertial damper, same 2-dof rigid blade
@@ -43,11 +56,12 @@ s4:
     zeta_a: 0.3
     alpha_m: 0.05
     alpha_f: {start: 0.5, stop: 1.5, num: 1001}
-  figures: ["4-3", "4-4", "4-5", "4-6", "4-7", "4-8", "4-9", "4-10", "4-11", "4-12", "4-13", "4-14", "4-15", "4-16", "4-17", "4-18", "4-19", "4-20", "4-21", "4-22", "4-23", "4-24", "4-25", "4-26"]   # rotorabs.figures.chapter4.FIGURES
+  figures:         # figure family (one job, rotorabs.figures module) -> thesis figures it draws
+    s4_damping: ["4-3", "4-4", "4-5", "4-6", "4-7", "4-8", "4-9", "4-10", "4-11", "4-12", "4-13", "4-14"]
+    s4_amplitude: ["4-15", "4-16", "4-17", "4-18", "4-19", "4-20", "4-21", "4-22", "4-23", "4-24", "4-25", "4-26"]
 
 s3:
-  # Chapter 3: 8-dof rotor-body ground resonance, AFDD rotor (config/rotors/afdd.yaml)
-  rotor: config/rotors/afdd.yaml
+  # Chapter 3: 8-dof rotor-body ground resonance, AFDD rotor (rotors.afdd)
   rpm: {start: 200.0, stop: 1000.0, num: 321}
   tuning_rpm: 750.0     # alpha_f = 1 here (thesis Section 3.5)
   label_rpm: 500.0      # speed at which the tracked branches are named by energy participation
@@ -56,11 +70,12 @@ s3:
     zeta_a: [0.3, 0.5]
     alpha_m: [0.01, 0.03, 0.05]
   sensitivity_factors: [0.8, 0.9, 1.0, 1.1, 1.2]   # multipliers on the three assumed blade values
-  figures: ["3-3", "3-4", "3-5", "3-6", "3-7", "3-8", "3-9", "3-10", "3-11", "3-12", "3-13", "3-14", "3-15", "3-16", "3-17", "3-18", "3-19", "3-20", "3-21"]   # rotorabs.figures.chapter3.FIGURES
+  figures:         # figure family (one job, rotorabs.figures module) -> thesis figures it draws
+    s3_ground_resonance: ["3-3", "3-4", "3-5", "3-6", "3-7", "3-8", "3-9", "3-10", "3-11", "3-12", "3-13", "3-14", "3-15", "3-16", "3-17", "3-18", "3-19", "3-20", "3-21"]
 
 s5:
   # Chapter 5 part 1: elastic flap-lag finite-element blade, structure and modes
-  # rotors: config/rotors/bo105.yaml (Tables C-2, C-3), config/rotors/hart1.yaml (Tables C-4...C-7)
+  # rotors: rotors.bo105 (Tables C-2, C-3), rotors.hart1 (Tables C-4...C-7)
   table_5_5: {n_elements: 20}                 # HART I frequencies vs RCAS
   table_5_3_elastic:                          # BO-105-type, 6 elements (thesis Section 5.8.1)
     a: [0.3, 0.5, 0.7]
@@ -79,7 +94,6 @@ s5:
     root_offsets: [0.0, 0.025, 0.05, 0.075, 0.1]
     n_elements: 6
     static_offset: 0.025
-  figures: ["5-5"]
 
   response:                      # part 2: trim, responses, loads (Sections 5.6-5.9, Appendix D)
     bo105_trim: {mu: 0.35, n_elements: 6, n_modes: 8, n_harmonics: 5, flat_plate: 0.011}  # f/A: assumption (docs)
@@ -96,7 +110,21 @@ s5:
     hart1_sweep: {a: 0.5, zeta_a: 0.3, alpha_m: [0.01, 0.03, 0.05], n_elements: 20, n_modes: 8, n_harmonics: 5}
     waterbed: {a: 0.7, zeta_a: 0.3, alpha_m: 0.05, frequency_max: 25.0, n_frequency: 2501, n_fine: 801,
                fine_max: 2.0, n_elements: 6}
-  response_figures: ["5-6", "5-7", "5-8", "5-9", "5-10", "5-11", "5-12", "5-13", "5-14", "5-15", "5-16", "5-17", "5-18", "5-19", "5-20", "5-21", "5-22", "5-23", "5-24", "5-25", "5-26", "5-27", "5-28", "5-29", "5-30", "5-31", "5-32", "5-33", "5-34", "5-35", "5-36", "5-37", "5-38", "5-39", "5-40", "5-41", "5-42", "5-43", "5-44", "5-45", "5-46", "5-47", "5-48", "5-49", "5-50", "5-51", "5-52", "5-53", "5-54", "5-55", "5-56", "5-57", "5-58", "5-59", "5-60", "5-61", "5-62", "5-63", "5-64", "5-65", "5-66", "5-67", "5-68", "5-69", "5-70", "5-71", "5-72", "5-73", "5-74", "5-75", "5-76", "5-77", "5-78", "5-79", "5-80", "5-81", "5-82", "5-83", "5-84", "5-85", "5-86", "5-87", "5-88", "5-89", "5-90", "5-91", "5-92", "5-93", "5-94", "5-95", "5-96", "5-97", "5-98", "5-99", "5-100", "5-101", "5-102", "5-103", "5-104", "5-105", "5-106", "5-107", "5-108", "5-109", "5-110", "5-111", "5-112", "5-113", "5-114", "5-115", "5-116", "5-117", "5-118", "5-119", "5-120", "5-121", "5-122", "5-123", "5-124", "5-125", "D-1", "D-2"]
+  figures:         # figure family (one job, rotorabs.figures module) -> thesis figures it draws
+    s5_modes: ["5-5"]
+    s5_tip: ["5-6", "5-7", "5-8", "5-9", "5-10", "5-11", "5-12", "5-13", "5-14", "5-114"]
+    s5_absorber: ["5-15", "5-16", "5-17", "5-18", "5-19", "5-20", "5-21", "5-22", "5-23", "5-115"]
+    s5_root_drag_shear: ["5-24", "5-25", "5-26", "5-27", "5-28", "5-29", "5-30", "5-31", "5-32", "5-116"]
+    s5_root_lag_moment: ["5-33", "5-34", "5-35", "5-36", "5-37", "5-38", "5-39", "5-40", "5-41", "5-117"]
+    s5_root_vertical_shear: ["5-42", "5-43", "5-44", "5-45", "5-46", "5-47", "5-48", "5-49", "5-50", "5-118"]
+    s5_root_flap_moment: ["5-51", "5-52", "5-53", "5-54", "5-55", "5-56", "5-57", "5-58", "5-59", "5-119"]
+    s5_root_radial_shear: ["5-60", "5-61", "5-62", "5-63", "5-64", "5-65", "5-66", "5-67", "5-68", "5-120"]
+    s5_spanwise_drag_shear: ["5-69", "5-70", "5-71", "5-72", "5-73", "5-74", "5-75", "5-76", "5-77", "5-121"]
+    s5_spanwise_vertical_shear: ["5-78", "5-79", "5-80", "5-81", "5-82", "5-83", "5-84", "5-85", "5-86", "5-122"]
+    s5_spanwise_radial_shear: ["5-87", "5-88", "5-89", "5-90", "5-91", "5-92", "5-93", "5-94", "5-95", "5-123"]
+    s5_hub_steady: ["5-96", "5-97", "5-98", "5-99", "5-100", "5-101", "5-102", "5-103", "5-104", "5-124"]
+    s5_hub_4per_rev: ["5-105", "5-106", "5-107", "5-108", "5-109", "5-110", "5-111", "5-112", "5-113", "5-125"]
+    sd_frf: ["D-1", "D-2"]
 
 se:
   # Appendix E: lag-only elastic blade (HART I)
@@ -106,11 +134,13 @@ se:
              n_psi: 73, n_r: 101}
   # Fig E-3: stiffened elastic blade on a hinge spring vs the S2 rigid model
   comparison: {nu_zeta: 0.7, ei_stiff: 10000.0, n_elements: 10, tip_amplitude_in: 2.0}
-  figures: ["E-3", "E-4", "E-5", "E-6", "E-7", "E-8", "E-9", "E-10", "E-11", "E-12", "E-13", "E-14"]
+  figures:         # figure family (one job, rotorabs.figures module) -> thesis figures it draws
+    se_comparison: ["E-3"]
+    se_response: ["E-4", "E-5", "E-6", "E-7", "E-8", "E-9", "E-10", "E-11", "E-12", "E-13", "E-14"]
 
 
 s6:
-  # Chapter 6: device concepts (BO-105-type rotor, config/rotors/bo105.yaml)
+  # Chapter 6: device concepts (BO-105-type rotor, rotors.bo105)
   fluid_elastic:                  # Eq. 6.2: tuning (fluid) mass moving -(G-1) x_r
     a: [0.3, 0.5, 0.7]
     zeta_a: 0.3
@@ -135,7 +165,10 @@ s6:
     alpha_m: 0.05
     zeta_a: 0.3
     nu_zeta: 0.7
-  figures: ["6-3", "6-4", "6-5", "6-7", "6-fluid-elastic-map", "6-euler-spinup"]
+  figures:         # figure family (one job, rotorabs.figures module) -> thesis figures it draws
+    s6_nonlinear_spring: ["6-3", "6-4", "6-5"]
+    s6_euler_spring: ["6-7", "6-euler-spinup"]
+    s6_fluid_elastic: ["6-fluid-elastic-map"]
 
 s7:
   # Chapter 7: energy dissipated by the damper (Eq. 7.1), BO-105-type rotor
@@ -148,4 +181,5 @@ s7:
     alpha_f: {start: 0.5, stop: 1.5, num: 101}
     nu_zeta: 0.7
     lag_amplitude_deg: 1.0
-  figures: ["7-energy-cycle", "7-power-map"]
+  figures:         # figure family (one job, rotorabs.figures module) -> thesis figures it draws
+    s7_energy: ["7-energy-cycle", "7-power-map"]

@@ -1,23 +1,22 @@
-"""Helpers that turn a workflow job's plain parameters into package calls.
+"""What a workflow job does, as plain functions: call a study, write its dataset, table or figures.
 
-The Snakemake scripts in ``workflow/scripts`` are thin: they pass
-``snakemake.input``, ``snakemake.params`` and ``snakemake.output`` to these
-functions. Nothing here knows about Snakemake, so the same calls work from
-Python.
+The Snakemake scripts in ``workflow/scripts`` are thin: they pass ``snakemake.input``,
+``snakemake.params`` and ``snakemake.output`` to these functions. Nothing here knows about
+Snakemake, so the same calls work from Python. Inputs are loaded explicitly: a ``.nc`` input is
+opened as an :class:`xarray.Dataset`; every other input (rotor files, the thesis claims table) is
+passed to the called function as its path.
 """
 
 from __future__ import annotations
 
+import hashlib
 import importlib
 import logging
 import sys
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
-import yaml
 
-from rotorabs.claims import load_thesis_claims
 from rotorabs.datasets import finalize, open_dataset, write_netcdf, write_text
 
 RANGE_KEYS = {"start", "stop", "num"}
@@ -41,17 +40,21 @@ def expand_ranges(value):
     return value
 
 
-def load_input(path):
-    """A workflow input by its suffix: ``.nc`` -> Dataset, ``.csv`` -> thesis claims frame,
-    ``.yaml`` -> rotor file as a dict."""
-    path = Path(path)
-    if path.suffix == ".nc":
-        return open_dataset(path)
-    if path.suffix == ".csv":
-        return load_thesis_claims(path)
-    if path.suffix == ".yaml":
-        return yaml.safe_load(path.read_text())
-    raise ValueError(f"no loader for input {path}")
+def load_inputs(inputs: dict) -> dict:
+    """Workflow inputs as call arguments: ``.nc`` files opened as Datasets, other files as paths."""
+    return {k: open_dataset(p) if Path(p).suffix == ".nc" else str(p) for k, p in inputs.items()}
+
+
+def input_fingerprints(inputs: dict) -> dict:
+    """What identifies each input in a dataset's provenance: an input dataset's own ``config_hash``,
+    the SHA-256 of any other file (a rotor file, the claims table)."""
+    out = {}
+    for key, path in sorted(inputs.items()):
+        if Path(path).suffix == ".nc":
+            out[key] = open_dataset(path).attrs.get("config_hash", "")
+        else:
+            out[key] = hashlib.sha256(Path(path).read_bytes()).hexdigest()
+    return out
 
 
 def start_log(log_path) -> logging.Logger:
@@ -69,21 +72,22 @@ def start_log(log_path) -> logging.Logger:
     return log
 
 
-def compute_dataset(function: str, kwargs: dict, inputs: dict, output, *, title: str, study: str, solver: str):
-    """Call a study function with the job's parameters and inputs and write its dataset."""
+def compute_dataset(function: str, kwargs: dict, inputs: dict, output, *, title: str, solver: str):
+    """Call study ``function`` with the job's parameters and inputs and write its dataset to ``output``
+    (``results/<study>/<name>.nc``; the study is the parent folder's name). The dataset's
+    ``config_hash`` covers the function, its parameters, the solver source and every input."""
     log = logging.getLogger("rotorabs.job")
-    call = {**expand_ranges(kwargs), **{k: load_input(v) for k, v in inputs.items()}}
+    call = {**expand_ranges(kwargs), **load_inputs(inputs)}
     log.info("calling %s", function)
     ds = resolve(function)(**call)
-    provenance = {"function": function, "kwargs": kwargs, "solver": solver,
-                  "inputs": sorted(inputs)}
-    write_netcdf(finalize(ds, title=title, study=study, config=provenance), output)
+    provenance = {"function": function, "kwargs": kwargs, "solver": solver, "inputs": input_fingerprints(inputs)}
+    write_netcdf(finalize(ds, title=title, study=Path(output).parent.name, config=provenance), output)
     log.info("wrote %s (%s)", output, dict(ds.sizes))
 
 
 def write_table(function: str, inputs: dict, csv, md=None, caption: str = "", kwargs=None):
     """Call ``function(**inputs, **kwargs)`` returning a DataFrame; write it as CSV (and Markdown)."""
-    frame: pd.DataFrame = resolve(function)(**{k: load_input(v) for k, v in inputs.items()}, **(kwargs or {}))
+    frame = resolve(function)(**load_inputs(inputs), **(kwargs or {}))
     write_text(frame.to_csv(index=False), csv)
     if md is not None:
         header = f"**{caption}**\n\n" if caption else ""
@@ -91,34 +95,19 @@ def write_table(function: str, inputs: dict, csv, md=None, caption: str = "", kw
     logging.getLogger("rotorabs.job").info("wrote %s rows to %s", len(frame), csv)
 
 
-def make_figures(module: str, numbers: list, inputs: dict, outputs: list):
-    """Draw thesis figures ``numbers`` with ``<module>.draw(datasets, number)``; save PNG and PDF.
-
-    ``outputs`` must contain ``.../fig_<number>.png`` for every number.
-    """
+def make_figures(module: str, numbers: list, inputs: dict, out_dir, formats=("png", "pdf"), dpi=150):
+    """Draw figures ``numbers`` with ``<module>.draw(datasets, number)`` into ``out_dir`` as
+    ``fig_<number>.<format>`` for each of ``formats``."""
     from rotorabs.figures.style import save_figure
 
+    log = logging.getLogger("rotorabs.job")
     draw = resolve(f"{module}.draw")
-    datasets = {k: load_input(v) for k, v in inputs.items()}
-    by_name = {Path(p).name: Path(p) for p in outputs}
+    datasets = load_inputs(inputs)
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
     for number in numbers:
-        save_figure(draw(datasets, number), by_name[f"fig_{number}.png"])
-        logging.getLogger("rotorabs.job").info("figure %s", number)
-
-
-def write_report(figures: list[dict], tables: list[dict], claims: dict, thesis_claims, captions, afdd, hart1,
-                 html_path, csv_path):
-    """Build the reproduction report (HTML) and its claims scorecard (CSV)."""
-    from rotorabs import __version__, report
-
-    thesis = load_thesis_claims(thesis_claims)
-    card = report.scorecard({study: pd.read_csv(path) for study, path in claims.items()}, thesis)
-    write_text(card.to_csv(index=False), csv_path)
-    problems = report.inconsistencies(load_input(afdd), load_input(hart1), thesis)
-    page = report.render(figures, tables, card, pd.read_csv(captions), problems, __version__)
-    write_text(page, html_path)
-    logging.getLogger("rotorabs.job").info("report: %d figures, %d tables, %d claims", len(figures), len(tables),
-                                           len(card))
+        save_figure(draw(datasets, number), out_dir / f"fig_{number}", formats=formats, dpi=dpi)
+        log.info("figure %s", number)
 
 
 def publish(datasets: list, extras: list, out_dir):

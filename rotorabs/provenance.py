@@ -6,10 +6,11 @@ hashes at planning time without loading numpy or sympy.
 
 from __future__ import annotations
 
-import ast
 import hashlib
 import json
+import re
 import subprocess
+from functools import cache
 from pathlib import Path
 
 PACKAGE = "rotorabs"
@@ -44,7 +45,7 @@ def config_hash(config) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def _module_file(name: str) -> Path | None:
+def module_file(name: str) -> Path | None:
     """Source file of rotorabs module ``name`` (found on disk, nothing imported); None if not a module."""
     parts = name.split(".")[1:]
     base = _ROOT.joinpath(*parts)
@@ -54,23 +55,28 @@ def _module_file(name: str) -> Path | None:
     return None
 
 
-def _imported_modules(path: Path, name: str) -> set[str]:
-    """Names of rotorabs modules imported by the source file ``path`` (module ``name``)."""
-    tree = ast.parse(path.read_text())
+_IMPORT = re.compile(r"^[ \t]*(?:import[ \t]+(rotorabs[\w.]*)|from[ \t]+(rotorabs[\w.]*)[ \t]+import[ \t]+"
+                     r"(\([^)]*\)|[^\n#]*))", re.M)
+
+
+@cache
+def _imported_modules(path: Path) -> frozenset[str]:
+    """Names of rotorabs modules (and candidate submodules) imported by the source file ``path``.
+
+    A line scan rather than a parse (parsing every source costs most of the planning time); the
+    package uses absolute imports only. Names that are not modules are dropped by the caller.
+    """
     found = set()
-    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Import):
-            found.update(a.name for a in node.names)
-        elif isinstance(node, ast.ImportFrom):
-            if node.level:
-                base = package.rsplit(".", node.level - 1)[0] if node.level > 1 else package
-                mod = f"{base}.{node.module}" if node.module else base
-            else:
-                mod = node.module or ""
-            found.add(mod)
-            found.update(f"{mod}.{a.name}" for a in node.names)
-    return {m for m in found if m == PACKAGE or m.startswith(PACKAGE + ".")}
+    for plain, module, names in _IMPORT.findall(path.read_text()):
+        if plain:
+            found.add(plain)
+            continue
+        found.add(module)
+        for item in names.strip("() \t").replace("\n", " ").split(","):
+            name = item.split(" as ")[0].strip()
+            if name.isidentifier():
+                found.add(f"{module}.{name}")
+    return frozenset(found)
 
 
 def solver_sources(*modules: str) -> list[Path]:
@@ -85,14 +91,15 @@ def solver_sources(*modules: str) -> list[Path]:
         name = todo.pop()
         if name in seen:
             continue
-        path = _module_file(name)
+        path = module_file(name)
         if path is None:
             continue
         seen[name] = path
-        todo.extend(_imported_modules(path, name) - seen.keys())
+        todo.extend(_imported_modules(path) - seen.keys())
     return sorted(set(seen.values()))
 
 
+@cache
 def solver_hash(*modules: str) -> str:
     """SHA-256 over the source of ``modules`` and their rotorabs imports (see :func:`solver_sources`)."""
     h = hashlib.sha256()

@@ -1,9 +1,9 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
-title: rotorabs study matrix (config/config.yaml)
+title: rotorabs study matrix (config/config.yaml, with any overlay merged onto it)
 description: Every parameter of every study; values outside the ranges below stop the run before any job.
 type: object
 additionalProperties: false
-required: [thesis_claims, s2, s3, s4, s5, se, s6, s7]
+required: [thesis_claims, thesis_captions, rotors, figure_files, s2, s3, s4, s5, se, s6, s7]
 $defs:
   position:       # absorber radial position / R
     type: number
@@ -44,17 +44,44 @@ $defs:
       - properties:
           start: {$ref: "#/$defs/non_negative"}
           stop: {$ref: "#/$defs/non_negative"}
-  numeric_options:  # keyword options of a study function: positive numbers or lists of them
+  positions:      # one absorber position or a list of them
+    oneOf: [{$ref: "#/$defs/position"}, {type: array, minItems: 1, items: {$ref: "#/$defs/position"}}]
+  mass_ratios:
+    oneOf: [{$ref: "#/$defs/mass_ratio"}, {type: array, minItems: 1, items: {$ref: "#/$defs/mass_ratio"}}]
+  dampings:
+    oneOf: [{$ref: "#/$defs/damping"}, {type: array, minItems: 1, items: {$ref: "#/$defs/damping"}}]
+  count:          # a number of points, modes or harmonics
+    type: integer
+    minimum: 1
+    maximum: 100000
+  advance_ratio:
+    type: number
+    minimum: 0
+    maximum: 1
+  trim:           # propulsive trim (rotorabs.studies.s5_response.*_baseline_trim)
     type: object
-    minProperties: 1
+    additionalProperties: false
+    required: [mu, n_elements, n_modes, n_harmonics, flat_plate]
     properties:
-      a: {oneOf: [{$ref: "#/$defs/position"}, {type: array, minItems: 1, items: {$ref: "#/$defs/position"}}]}
-      alpha_m: {oneOf: [{$ref: "#/$defs/mass_ratio"}, {type: array, minItems: 1, items: {$ref: "#/$defs/mass_ratio"}}]}
-      zeta_a: {oneOf: [{$ref: "#/$defs/damping"}, {type: array, minItems: 1, items: {$ref: "#/$defs/damping"}}]}
-    additionalProperties:
-      oneOf:
-        - {type: number, exclusiveMinimum: 0}
-        - {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+      mu: {$ref: "#/$defs/advance_ratio"}
+      n_elements: {$ref: "#/$defs/elements"}
+      n_modes: {$ref: "#/$defs/count"}
+      n_harmonics: {$ref: "#/$defs/count"}
+      flat_plate: {$ref: "#/$defs/non_negative"}
+      weight_n: {$ref: "#/$defs/positive"}
+  absorber_sweep:  # blade responses and loads over absorber cases (rotorabs.studies.s5_response.*_absorber_sweep)
+    type: object
+    additionalProperties: false
+    required: [a, zeta_a, alpha_m, n_elements, n_modes, n_harmonics]
+    properties:
+      a: {$ref: "#/$defs/positions"}
+      zeta_a: {$ref: "#/$defs/dampings"}
+      alpha_m: {$ref: "#/$defs/mass_ratios"}
+      n_elements: {$ref: "#/$defs/elements"}
+      n_modes: {$ref: "#/$defs/count"}
+      n_harmonics: {$ref: "#/$defs/count"}
+      n_psi: {$ref: "#/$defs/count"}
+      n_r: {$ref: "#/$defs/count"}
   elements:
     type: integer
     minimum: 1
@@ -63,15 +90,39 @@ $defs:
     type: number
     exclusiveMinimum: 0
     maximum: 0.5
-  figure_list:    # thesis figure numbers, e.g. "2-4"
+  figure_list:    # thesis figure numbers, e.g. "2-4"; an empty list draws none of the family
     type: array
-    minItems: 1
     uniqueItems: true
     items: {type: string, pattern: "^[0-9A-E]+-[0-9a-z-]+$"}
+  rotor_file:
+    type: string
+    pattern: "\\.ya?ml$"
 properties:
   thesis_claims:
     type: string
     description: CSV of the thesis' claims (id, study, quantity, thesis_value, unit, where)
+  thesis_captions:
+    type: string
+    description: CSV of the thesis' figure and table captions
+  rotors:
+    type: object
+    additionalProperties: false
+    required: [afdd, bo105, hart1]
+    properties:
+      afdd: {$ref: "#/$defs/rotor_file"}
+      bo105: {$ref: "#/$defs/rotor_file"}
+      hart1: {$ref: "#/$defs/rotor_file"}
+  figure_files:
+    type: object
+    additionalProperties: false
+    required: [formats, dpi]
+    properties:
+      formats:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [png, pdf, svg]}
+      dpi: {type: integer, minimum: 30, maximum: 1200}
   s2:
     type: object
     additionalProperties: false
@@ -110,15 +161,27 @@ properties:
             maxItems: 2
             items: {$ref: "#/$defs/positive"}
       figures:
-        allOf:
-          - $ref: "#/$defs/figure_list"
-          - items: {enum: [2-4, 2-5, 2-6, 2-7, 2-8, 2-9, 2-10, 2-11, 2-12, 2-13, 2-14, 2-15, 2-16, 2-17, 2-18, 2-19, 2-20, 2-21, 2-22, 2-23, 2-24]}
+        type: object
+        additionalProperties: false
+        required: [s2_modal, s2_frf, s2_amplitude]
+        properties:
+          s2_modal:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [2-4, 2-5, 2-6, 2-7, 2-8, 2-9, 2-10, 2-11, 2-12]}
+          s2_frf:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [2-13, 2-14, 2-15]}
+          s2_amplitude:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [2-16, 2-17, 2-18, 2-19, 2-20, 2-21, 2-22, 2-23, 2-24]}
   s3:
     type: object
     additionalProperties: false
-    required: [rotor, rpm, tuning_rpm, label_rpm, grid, sensitivity_factors, figures]
+    required: [rpm, tuning_rpm, label_rpm, grid, sensitivity_factors, figures]
     properties:
-      rotor: {type: string, pattern: "\\.yaml$"}
       rpm: {$ref: "#/$defs/positive_range"}
       tuning_rpm: {$ref: "#/$defs/positive"}
       label_rpm: {$ref: "#/$defs/positive"}
@@ -132,9 +195,14 @@ properties:
           alpha_m: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 1}}
       sensitivity_factors: {type: array, minItems: 1, items: {$ref: "#/$defs/positive"}}
       figures:
-        allOf:
-          - $ref: "#/$defs/figure_list"
-          - items: {enum: [3-3, 3-4, 3-5, 3-6, 3-7, 3-8, 3-9, 3-10, 3-11, 3-12, 3-13, 3-14, 3-15, 3-16, 3-17, 3-18, 3-19, 3-20, 3-21]}
+        type: object
+        additionalProperties: false
+        required: [s3_ground_resonance]
+        properties:
+          s3_ground_resonance:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [3-3, 3-4, 3-5, 3-6, 3-7, 3-8, 3-9, 3-10, 3-11, 3-12, 3-13, 3-14, 3-15, 3-16, 3-17, 3-18, 3-19, 3-20, 3-21]}
   s4:
     type: object
     additionalProperties: false
@@ -166,14 +234,22 @@ properties:
           alpha_m: {$ref: "#/$defs/mass_ratio"}
           alpha_f: {$ref: "#/$defs/positive_range"}
       figures:
-        allOf:
-          - $ref: "#/$defs/figure_list"
-          - items: {enum: [4-3, 4-4, 4-5, 4-6, 4-7, 4-8, 4-9, 4-10, 4-11, 4-12, 4-13, 4-14, 4-15, 4-16, 4-17, 4-18, 4-19, 4-20, 4-21, 4-22, 4-23, 4-24, 4-25, 4-26]}
+        type: object
+        additionalProperties: false
+        required: [s4_damping, s4_amplitude]
+        properties:
+          s4_damping:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [4-3, 4-4, 4-5, 4-6, 4-7, 4-8, 4-9, 4-10, 4-11, 4-12, 4-13, 4-14]}
+          s4_amplitude:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [4-15, 4-16, 4-17, 4-18, 4-19, 4-20, 4-21, 4-22, 4-23, 4-24, 4-25, 4-26]}
   s5:
     type: object
     additionalProperties: false
-    required: [table_5_5, table_5_3_elastic, table_5_6, fig_5_5, root_offset_sensitivity, figures, response,
-               response_figures]
+    required: [table_5_5, table_5_3_elastic, table_5_6, fig_5_5, root_offset_sensitivity, figures, response]
     properties:
       table_5_5:
         type: object
@@ -217,34 +293,129 @@ properties:
           n_elements: {$ref: "#/$defs/elements"}
           static_offset: {$ref: "#/$defs/static_offset"}
       figures:
-        allOf:
-          - $ref: "#/$defs/figure_list"
-          - items: {enum: [5-5]}
+        type: object
+        additionalProperties: false
+        required: [s5_modes, s5_tip, s5_absorber, s5_root_drag_shear, s5_root_lag_moment, s5_root_vertical_shear, s5_root_flap_moment, s5_root_radial_shear, s5_spanwise_drag_shear, s5_spanwise_vertical_shear, s5_spanwise_radial_shear, s5_hub_steady, s5_hub_4per_rev, sd_frf]
+        properties:
+          s5_modes:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [5-5]}
+          s5_tip:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [5-6, 5-7, 5-8, 5-9, 5-10, 5-11, 5-12, 5-13, 5-14, 5-114]}
+          s5_absorber:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [5-15, 5-16, 5-17, 5-18, 5-19, 5-20, 5-21, 5-22, 5-23, 5-115]}
+          s5_root_drag_shear:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [5-24, 5-25, 5-26, 5-27, 5-28, 5-29, 5-30, 5-31, 5-32, 5-116]}
+          s5_root_lag_moment:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [5-33, 5-34, 5-35, 5-36, 5-37, 5-38, 5-39, 5-40, 5-41, 5-117]}
+          s5_root_vertical_shear:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [5-42, 5-43, 5-44, 5-45, 5-46, 5-47, 5-48, 5-49, 5-50, 5-118]}
+          s5_root_flap_moment:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [5-51, 5-52, 5-53, 5-54, 5-55, 5-56, 5-57, 5-58, 5-59, 5-119]}
+          s5_root_radial_shear:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [5-60, 5-61, 5-62, 5-63, 5-64, 5-65, 5-66, 5-67, 5-68, 5-120]}
+          s5_spanwise_drag_shear:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [5-69, 5-70, 5-71, 5-72, 5-73, 5-74, 5-75, 5-76, 5-77, 5-121]}
+          s5_spanwise_vertical_shear:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [5-78, 5-79, 5-80, 5-81, 5-82, 5-83, 5-84, 5-85, 5-86, 5-122]}
+          s5_spanwise_radial_shear:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [5-87, 5-88, 5-89, 5-90, 5-91, 5-92, 5-93, 5-94, 5-95, 5-123]}
+          s5_hub_steady:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [5-96, 5-97, 5-98, 5-99, 5-100, 5-101, 5-102, 5-103, 5-104, 5-124]}
+          s5_hub_4per_rev:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [5-105, 5-106, 5-107, 5-108, 5-109, 5-110, 5-111, 5-112, 5-113, 5-125]}
+          sd_frf:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [D-1, D-2]}
       response:
         type: object
         additionalProperties: false
         required: [bo105_trim, hart1_trim, bo105_sweep, hart1_sweep, waterbed]
         properties:
-          bo105_trim: {$ref: "#/$defs/numeric_options"}
-          hart1_trim: {$ref: "#/$defs/numeric_options"}
-          bo105_sweep: {$ref: "#/$defs/numeric_options"}
-          hart1_sweep: {$ref: "#/$defs/numeric_options"}
-          waterbed: {$ref: "#/$defs/numeric_options"}
-      response_figures:
-        allOf:
-          - $ref: "#/$defs/figure_list"
-          - items: {type: string, pattern: "^(5-([6-9]|[1-9][0-9]|1[01][0-9]|12[0-5])|D-[12])$"}
+          bo105_trim: {$ref: "#/$defs/trim"}
+          hart1_trim: {$ref: "#/$defs/trim"}
+          bo105_sweep: {$ref: "#/$defs/absorber_sweep"}
+          hart1_sweep: {$ref: "#/$defs/absorber_sweep"}
+          waterbed:   # elastic blade FRF with and without the absorber (Appendix D)
+            type: object
+            additionalProperties: false
+            required: [a, zeta_a, alpha_m, frequency_max, n_frequency, n_fine, fine_max, n_elements]
+            properties:
+              a: {$ref: "#/$defs/position"}
+              zeta_a: {$ref: "#/$defs/damping"}
+              alpha_m: {$ref: "#/$defs/mass_ratio"}
+              frequency_max: {$ref: "#/$defs/positive"}
+              n_frequency: {type: integer, minimum: 2, maximum: 1000000}
+              n_fine: {type: integer, minimum: 2, maximum: 1000000}
+              fine_max: {$ref: "#/$defs/positive"}
+              n_elements: {$ref: "#/$defs/elements"}
   se:
     type: object
     additionalProperties: false
     required: [table_e_1, response, comparison, figures]
     properties:
-      response: {$ref: "#/$defs/numeric_options"}
-      comparison: {$ref: "#/$defs/numeric_options"}
+      response:   # lag-only blade under a tip force (rotorabs.studies.se.response)
+        type: object
+        additionalProperties: false
+        required: [a, zeta_a, alpha_m, alpha_f, static_offset, n_elements, n_harmonics, n_psi, n_r]
+        properties:
+          a: {$ref: "#/$defs/position"}
+          zeta_a: {$ref: "#/$defs/damping"}
+          alpha_m: {$ref: "#/$defs/mass_ratio"}
+          alpha_f: {$ref: "#/$defs/positive"}
+          static_offset: {$ref: "#/$defs/static_offset"}
+          n_elements: {$ref: "#/$defs/elements"}
+          n_harmonics: {$ref: "#/$defs/count"}
+          n_psi: {type: integer, minimum: 2, maximum: 100000}
+          n_r: {type: integer, minimum: 2, maximum: 100000}
+      comparison:   # stiffened elastic blade vs the rigid 2-dof model (rotorabs.studies.se.comparison)
+        type: object
+        additionalProperties: false
+        required: [nu_zeta, ei_stiff, n_elements, tip_amplitude_in]
+        properties:
+          nu_zeta: {$ref: "#/$defs/positive"}
+          ei_stiff: {$ref: "#/$defs/positive"}
+          n_elements: {$ref: "#/$defs/elements"}
+          tip_amplitude_in: {$ref: "#/$defs/positive"}
       figures:
-        allOf:
-          - $ref: "#/$defs/figure_list"
-          - items: {enum: [E-3, E-4, E-5, E-6, E-7, E-8, E-9, E-10, E-11, E-12, E-13, E-14]}
+        type: object
+        additionalProperties: false
+        required: [se_comparison, se_response]
+        properties:
+          se_comparison:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [E-3]}
+          se_response:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [E-4, E-5, E-6, E-7, E-8, E-9, E-10, E-11, E-12, E-13, E-14]}
       table_e_1:
         type: object
         additionalProperties: false
@@ -297,9 +468,22 @@ properties:
           zeta_a: {$ref: "#/$defs/damping"}
           nu_zeta: {$ref: "#/$defs/positive"}
       figures:
-        allOf:
-          - $ref: "#/$defs/figure_list"
-          - items: {enum: [6-3, 6-4, 6-5, 6-7, 6-fluid-elastic-map, 6-euler-spinup]}
+        type: object
+        additionalProperties: false
+        required: [s6_nonlinear_spring, s6_euler_spring, s6_fluid_elastic]
+        properties:
+          s6_nonlinear_spring:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [6-3, 6-4, 6-5]}
+          s6_euler_spring:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [6-7, 6-euler-spinup]}
+          s6_fluid_elastic:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [6-fluid-elastic-map]}
   s7:
     type: object
     additionalProperties: false
@@ -329,6 +513,11 @@ properties:
           nu_zeta: {$ref: "#/$defs/positive"}
           lag_amplitude_deg: {$ref: "#/$defs/positive"}
       figures:
-        allOf:
-          - $ref: "#/$defs/figure_list"
-          - items: {enum: [7-energy-cycle, 7-power-map]}
+        type: object
+        additionalProperties: false
+        required: [s7_energy]
+        properties:
+          s7_energy:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [7-energy-cycle, 7-power-map]}

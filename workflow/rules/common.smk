@@ -1,25 +1,34 @@
-# Configuration loading and validation, parameter helpers, solver hashes.
+# Configuration (the default study matrix with any --configfile overlay merged onto it), its
+# validation, and the helpers every study's rules use. Nothing here imports numpy or the models:
+# planning the DAG stays fast.
+import math
+import os
 import sys
 from pathlib import Path
 
 import jsonschema
 import yaml
-from snakemake.utils import validate
 
 REPO = Path(workflow.basedir)
 sys.path.insert(0, str(REPO))
 from rotorabs.provenance import solver_hash  # noqa: E402
+from rotorabs.signatures import check_call  # noqa: E402
 
-# An explicit --configfile replaces the default study matrix instead of being merged into it.
-if not config:
+# Snakemake merges every --configfile given on the command line onto this file (mappings key by
+# key, lists replaced), so an overlay states only what it changes.
+configfile: str(REPO / "config" / "config.yaml")
 
-    configfile: str(REPO / "config" / "config.yaml")
+
+
+def read_yaml(path):
+    """A YAML file's data (libyaml's loader when available: planning reads every rotor file)."""
+    return yaml.load(Path(path).read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
 
 
 CONFIG_SCHEMA = REPO / "config" / "schema" / "config.schema.yaml"
 ROTOR_SCHEMA = REPO / "config" / "schema" / "rotor.schema.yaml"
-ENV = "../envs/rotorabs.yaml"
 LOGS = "results/logs"
+BENCHMARKS = "results/benchmarks"
 
 
 def _key(path):
@@ -42,6 +51,7 @@ def _allowed(error):
         "additionalProperties": "only the keys the schema defines",
         "required": f"the keys {value}",
         "pattern": f"matching {value}",
+        "enum": f"one of {value}",
     }.get(v, f"{v}: {value}")
 
 
@@ -52,37 +62,51 @@ def _problem(error, what):
         missing = error.message.split("'")[1]
         return f"  {what}: key '{where}.{missing}' is missing ({error.message})"
     if error.validator == "additionalProperties":
-        return f"  {what}: under key '{where}': {error.message}; allowed keys: {sorted(error.schema.get('properties', {}))}"
+        return (f"  {what}: under key '{where}': {error.message}; "
+                f"allowed keys: {sorted(error.schema.get('properties', {}))}")
     return f"  {what}: key '{where}' = {error.instance!r}: allowed: {_allowed(error)} ({error.message})"
+
+
+def _non_finite(data, path=()):
+    """Key paths of every NaN or infinite number in ``data`` (JSON Schema lets them through)."""
+    if isinstance(data, dict):
+        return [p for k, v in data.items() for p in _non_finite(v, (*path, k))]
+    if isinstance(data, list):
+        return [p for i, v in enumerate(data) for p in _non_finite(v, (*path, i))]
+    return [path] if isinstance(data, float) and not math.isfinite(data) else []
 
 
 def check_against_schema(data, schema_file, what):
     """Stop with one line per problem naming the key, the value and what is allowed."""
-    schema = yaml.safe_load(Path(schema_file).read_text())
+    schema = read_yaml(schema_file)
     errors = sorted(jsonschema.Draft202012Validator(schema).iter_errors(data), key=lambda e: list(e.path))
-    if errors:
-        lines = [_problem(e, what) for e in errors]
+    lines = [_problem(e, what) for e in errors]
+    lines += [f"  {what}: key '{_key(p)}' is not a finite number" for p in _non_finite(data)]
+    if lines:
         raise ValueError(f"invalid {what}; nothing was run:\n" + "\n".join(lines))
-    validate(data, str(schema_file))
 
 
 check_against_schema(config, CONFIG_SCHEMA, "configuration")
-for _rotor in sorted((REPO / "config" / "rotors").glob("*.yaml")):
-    check_against_schema(yaml.safe_load(_rotor.read_text()), ROTOR_SCHEMA, f"rotor file {_rotor.name}")
 
 
-def repo_path(path):
-    """A path from the configuration: relative paths are relative to the repository."""
+def repo_file(path):
+    """A file of the repository (or a user file) named in the configuration, as a path relative to
+    the working directory: relative config paths are relative to the repository, so the same
+    configuration works from any working directory and a moved checkout plans nothing."""
     p = Path(path)
-    return str(p if p.is_absolute() else REPO / p)
+    return os.path.relpath(p if p.is_absolute() else REPO / p)
 
 
-THESIS_CLAIMS = repo_path(config["thesis_claims"])
+ROTORS = {name: repo_file(path) for name, path in config["rotors"].items()}
+for _name, _path in ROTORS.items():
+    check_against_schema(read_yaml(_path), ROTOR_SCHEMA, f"rotor file {_path} ({_name})")
+THESIS_CLAIMS = repo_file(config["thesis_claims"])
+THESIS_CAPTIONS = repo_file(config["thesis_captions"])
 
 
 def plain(value):
-    """Parameters with mapping keys sorted recursively, so that reordering keys in a
-    configuration file does not count as a parameter change (Snakemake compares params)."""
+    """Parameters with mapping keys sorted recursively, so that reordering keys in a configuration
+    file does not count as a parameter change (Snakemake compares params)."""
     if isinstance(value, dict):
         return {k: plain(value[k]) for k in sorted(value)}
     if isinstance(value, list | tuple):
@@ -90,81 +114,102 @@ def plain(value):
     return value
 
 
-def data_hash(*paths):
-    """SHA-256 of data files a job reads through the package (e.g. rotor files): a param, so
-    that editing one reruns the jobs that use it."""
-    import hashlib
-
-    h = hashlib.sha256()
-    for p in paths:
-        h.update(Path(p).read_bytes())
-    return h.hexdigest()
-
-
 def solver(*modules):
-    """Hash of the solver source a job depends on: a change to the physics reruns the job."""
+    """Hash of the source of ``modules`` and every rotorabs module they import: a change to the code a
+    job runs reruns the job (and nothing else)."""
     return solver_hash(*modules)
 
 
-def figure_files(ids):
-    """PNG and PDF of each thesis figure id (e.g. '2-4' -> results/figures/fig_2-4.png)."""
-    return [f"results/figures/fig_{i}.{ext}" for i in ids for ext in ("png", "pdf")]
+def log_file(rule_name):
+    return f"{LOGS}/{rule_name}.log"
 
 
-# What each study contributes to the reproduction report (filled in by the study rule files).
-REPORT_FIGURES = []  # {number, module, png, dataset}
+def benchmark_file(rule_name):
+    return f"{BENCHMARKS}/{rule_name}.tsv"
+
+
+# ---------------------------------------------------------------- figures
+# A figure family is the set of thesis figures one job draws: FIGURE_FAMILIES[family] = the module
+# rotorabs.figures.<module> that draws them and the datasets it reads ({key: path}); the figure
+# numbers come from the study's ``figures`` block of the configuration. Families drawn by one module
+# rerun together when that module changes.
+FIGURE_FAMILIES = {}
+FIGURE_FORMATS = config["figure_files"]["formats"]
+FIGURE_DPI = config["figure_files"]["dpi"]
+
+
+def figure_families(study, module_of, datasets_of, context):
+    """Register the figure families of ``study`` (config[study]["figures"]): ``module_of(family)`` is
+    the drawing module's name, ``datasets_of(family)`` its datasets, ``context`` the parameters shown
+    beside the figures in the report. Families with no figures selected are skipped."""
+    for family, numbers in config[study]["figures"].items():
+        if numbers:
+            FIGURE_FAMILIES[family] = {"study": study, "module": f"rotorabs.figures.{module_of(family)}",
+                                       "numbers": list(numbers), "inputs": datasets_of(family),
+                                       "context": plain({k: v for k, v in context.items() if k != "figures"})}
+
+
+def figure_dir(family):
+    return f"results/figures/{family}"
+
+
+def figure_png(family, number):
+    return f"{figure_dir(family)}/fig_{number}.png"
+
+
+def study_figure_dirs(study):
+    return [figure_dir(f) for f, spec in FIGURE_FAMILIES.items() if spec["study"] == study]
+
+
+def family_constraint(study):
+    """Wildcard constraint matching exactly the figure families of ``study``."""
+    names = [f for f, spec in FIGURE_FAMILIES.items() if spec["study"] == study]
+    return "|".join(names) if names else "(?!)"
+
+
+def family_inputs(wildcards):
+    return FIGURE_FAMILIES[wildcards.family]["inputs"]
+
+
+def family_module(wildcards):
+    return FIGURE_FAMILIES[wildcards.family]["module"]
+
+
+def family_numbers(wildcards):
+    return FIGURE_FAMILIES[wildcards.family]["numbers"]
+
+
+def family_solver(wildcards):
+    return solver(FIGURE_FAMILIES[wildcards.family]["module"])
+
+
+# ---------------------------------------------------------------- report registries
 REPORT_TABLES = []  # {number, caption, csv, dataset}
 REPORT_CLAIMS = {}  # study -> claims CSV
 
 
-def report_figures(module, numbers, dataset_of, context):
-    """Register thesis figures ``numbers`` of ``module``; ``dataset_of(number)`` names the dataset file,
-    ``context`` (a dict) the study parameters behind them."""
-    REPORT_FIGURES.extend(
-        {
-            "number": n,
-            "module": module,
-            "png": f"results/figures/fig_{n}.png",
-            "dataset": dataset_of(n),
-            "context": plain({k: v for k, v in context.items() if k != "figures"}),
-        }
-        for n in numbers
-    )
+def report_table(number, stem, caption, dataset):
+    """Register table ``results/tables/<stem>.csv`` and ``.md`` (thesis table ``number``, drawn from
+    ``dataset``) for the report; returns its ``csv``, ``md`` and ``caption`` for the rule."""
+    table = {"csv": f"results/tables/{stem}.csv", "md": f"results/tables/{stem}.md", "caption": caption}
+    REPORT_TABLES.append({"number": number, "caption": caption, "csv": table["csv"], "dataset": dataset})
+    return table
 
 
-# Job registries: study rule files describe their jobs here; workflow/rules/jobs.smk turns every
-# entry into a rule (one compute, table or figure rule per entry, all with log and environment).
-DATASET_JOBS = {}
-TABLE_JOBS = {}
-FIGURE_JOBS = {}
-
-
-def dataset_job(rule, output, function, kwargs, *, title, study, solver, inputs=None, **tracked):
-    """A job calling study ``function`` with ``kwargs`` (plus named ``inputs``) and writing ``output``;
-    ``tracked`` are extra params (e.g. data-file hashes) whose change reruns it."""
-    DATASET_JOBS[rule] = dict(output=output, function=function, kwargs=plain(kwargs), title=title, study=study,
-                              solver=solver, inputs=inputs or {}, tracked=tracked)
-    return output
-
-
-def table_job(rule, csv, function, inputs, *, solver, md=None, caption="", kwargs=None):
-    """A job writing the DataFrame of ``function(**inputs, **kwargs)`` as CSV (and Markdown)."""
-    TABLE_JOBS[rule] = dict(outputs={"csv": csv, **({"md": md} if md else {})}, function=function,
-                            inputs=inputs, caption=caption, kwargs=plain(kwargs or {}), solver=solver)
-    return [csv] + ([md] if md else [])
-
-
-def report_table(rule, stem, number, function, inputs, *, caption, dataset, solver):
-    """A table job writing ``results/tables/<stem>.csv`` and ``.md``, registered for the report as
-    table ``number`` drawn from ``dataset``."""
-    REPORT_TABLES.append({"number": number, "caption": caption, "csv": f"results/tables/{stem}.csv",
-                          "dataset": dataset})
-    return table_job(rule, f"results/tables/{stem}.csv", function, inputs, solver=solver,
-                     md=f"results/tables/{stem}.md", caption=caption)
-
-
-def figure_job(rule, module, numbers, inputs, dataset_of, context):
-    """A job drawing figures ``numbers`` with ``<module>.draw(datasets, number)``; registered for the report."""
-    FIGURE_JOBS[rule] = dict(module=module, numbers=list(numbers), inputs=inputs)
-    report_figures(module, numbers, dataset_of, context)
-    return figure_files(numbers)
+def check_rule_calls(rules):
+    """Bind every rule's call (params ``function`` with ``kwargs``, plus the named inputs) against the
+    function's signature, read from its source: a misspelt or missing argument stops planning with the
+    rule's name and the argument."""
+    problems = []
+    for rule in rules:
+        params = dict(rule.params.items())
+        if "function" not in params:
+            continue
+        names = [*params.get("kwargs", {}), *(k for k, _ in rule.input.items())]
+        try:
+            check_call(params["function"], names)
+        except TypeError as error:
+            problems.append(f"  rule {rule.name}: {error}")
+    if problems:
+        raise ValueError("rule arguments do not match the functions they call; nothing was run:\n"
+                         + "\n".join(problems))

@@ -1,7 +1,7 @@
-# The publishable bundle: every study dataset, a data dictionary, a SHA-256 manifest,
-# CITATION.cff, Zenodo metadata and a deterministic archive (byte-stable on unchanged results).
+# The publishable bundle: every study dataset, a data dictionary, a SHA-256 manifest, CITATION.cff,
+# Zenodo metadata and a deterministic archive (byte-stable on unchanged results).
 PUBLISH_DIR = "results/publish"
-PUBLISH_DATASETS = [t for t in S2_TARGETS + S3_TARGETS + S4_TARGETS + S5_TARGETS + S6_S7_TARGETS if t.endswith(".nc")]
+PUBLISH_DATASETS = sorted(t for t in STUDY_TARGETS if t.endswith(".nc"))
 PUBLISH_EXTRAS = ["results/report/claims.csv"]
 PUBLISH_TARGETS = [
     *[f"{PUBLISH_DIR}/{Path(p).parent.name}/{Path(p).name}" for p in PUBLISH_DATASETS],
@@ -12,17 +12,18 @@ PUBLISH_TARGETS = [
 
 
 rule publish:
+    """The publishable bundle of every study dataset (results/publish/)."""
     input:
         datasets=PUBLISH_DATASETS,
         extras=PUBLISH_EXTRAS,
     output:
         PUBLISH_TARGETS,
     params:
-        out_dir=lambda wildcards, output: str(Path(output[-1]).parent),
+        out_dir=PUBLISH_DIR,
         solver=solver("rotorabs.publish"),
     log:
-        f"{LOGS}/publish.log",
-    conda:
-        ENV
+        "results/logs/publish.log",
+    benchmark:
+        "results/benchmarks/publish.tsv"
     script:
         "../scripts/publish.py"

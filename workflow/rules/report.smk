@@ -1,28 +1,41 @@
-# The reproduction report: every figure and table in thesis order, the claims scorecard,
-# the known inconsistencies; one HTML file that opens offline.
+# The reproduction report: every figure and table in thesis order, the claims scorecard and the
+# thesis' known inconsistencies, in one HTML file that opens offline.
 REPORT_TARGETS = ["results/report/report.html", "results/report/claims.csv"]
+REPORT_DATASETS = {  # the datasets the report's inconsistency section reads its evidence from
+    "s6_nonlinear_spring": S6_DATA["nonlinear_spring"],
+    "s3_baseline": S3_DATA["baseline"],
+    "s5_table_5-5": S5_DATA["table_5-5"],
+}
+REPORT_FIGURES = [
+    {"number": n, "module": spec["module"], "png": figure_png(family, n), "family": family,
+     "dataset": ", ".join(spec["inputs"].values()), "context": spec["context"]}
+    for family, spec in FIGURE_FAMILIES.items() for n in spec["numbers"]
+]
 
 
 rule report:
+    """The reproduction report (HTML, figures embedded) and the claims scorecard (CSV)."""
     input:
-        figures=[f["png"] for f in REPORT_FIGURES],
+        figures=[figure_dir(f) for f in FIGURE_FAMILIES],
         tables=[t["csv"] for t in REPORT_TABLES],
         claims=list(REPORT_CLAIMS.values()),
         thesis_claims=THESIS_CLAIMS,
-        captions=repo_path("data/thesis_captions.csv"),
-        afdd=repo_path("config/rotors/afdd.yaml"),
-        hart1=repo_path("config/rotors/hart1.yaml"),
+        captions=THESIS_CAPTIONS,
+        rotors=list(ROTORS.values()),
+        datasets=list(REPORT_DATASETS.values()),
     output:
-        html="results/report/report.html",
-        csv="results/report/claims.csv",
+        html=REPORT_TARGETS[0],
+        csv=REPORT_TARGETS[1],
     params:
         figures=REPORT_FIGURES,
         tables=REPORT_TABLES,
         claims=REPORT_CLAIMS,
+        rotors=ROTORS,
+        datasets=REPORT_DATASETS,
         solver=solver("rotorabs.report"),
     log:
-        f"{LOGS}/report.log",
-    conda:
-        ENV
+        "results/logs/report.log",
+    benchmark:
+        "results/benchmarks/report.tsv"
     script:
         "../scripts/write_report.py"

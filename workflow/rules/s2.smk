@@ -1,42 +1,124 @@
-# Study S2 (thesis Chapter 2): rigid blade + radial absorber.
+# Study S2 (thesis Chapter 2): rigid blade with a radial absorber, 2 dof.
 S2 = config["s2"]
 S2_SOLVER = solver("rotorabs.studies.s2")
 S2_COMMON = {"nu_zeta": S2["nu_zeta"], "zeta_L": S2["zeta_L"]}
 S2_DATA = {k: f"results/s2/s2_{k}.nc" for k in ("modal", "frf", "amplitude_1rev", "table_5-3")}
-S2_TABLE_CAPTION = ("Table 5-3, rigid-blade column: lag-mode damping (% critical) at alpha_f = 1, "
-                    "at the Chapter-2 and the justified nu_zeta")
+S2_FIGURE_DATA = {"s2_modal": {"modal": S2_DATA["modal"]}, "s2_frf": {"frf": S2_DATA["frf"]},
+                  "s2_amplitude": {"amplitude": S2_DATA["amplitude_1rev"]}}
+figure_families("s2", lambda family: family, S2_FIGURE_DATA.get,
+                {k: S2[k] for k in ("nu_zeta", "zeta_L", "grid", "frf")})
 REPORT_CLAIMS["S2"] = "results/tables/claims_s2.csv"
+S2_TABLE_5_3 = report_table("5-3", "table_5-3", "Table 5-3, rigid-blade column: lag-mode damping (% critical) at "
+                            "alpha_f = 1, at the Chapter-2 and the justified nu_zeta", S2_DATA["table_5-3"])
 
 
-def s2_dataset(number):
-    """The S2 dataset a Chapter-2 figure is drawn from (Figs 2-4...2-12 modal, 2-13...2-15 FRF, the rest 1/rev)."""
-    index = int(number.split("-")[1])
-    return S2_DATA["modal" if index <= 12 else "frf" if index <= 15 else "amplitude_1rev"]
+rule s2_modal:
+    """S2 modal sweep over the Table 2-4 grid: lag and absorber modes (thesis Figs 2-4...2-12)."""
+    output:
+        S2_DATA["modal"],
+    params:
+        function="rotorabs.studies.s2.modal_sweep",
+        kwargs=plain({**S2["grid"], **S2_COMMON}),
+        title="S2 modal sweep: rigid blade with radial absorber (thesis Figs 2-4 to 2-12)",
+        solver=S2_SOLVER,
+    log:
+        "results/logs/s2_modal.log",
+    benchmark:
+        "results/benchmarks/s2_modal.tsv"
+    script:
+        "../scripts/compute_dataset.py"
 
 
-S2_TARGETS = [
-    dataset_job("s2_modal", S2_DATA["modal"], "rotorabs.studies.s2.modal_sweep", {**S2["grid"], **S2_COMMON},
-                title="S2 modal sweep: rigid blade with radial absorber (thesis Figs 2-4 to 2-12)",
-                study="s2", solver=S2_SOLVER),
-    dataset_job("s2_frf", S2_DATA["frf"], "rotorabs.studies.s2.frequency_response", {**S2["frf"], **S2_COMMON},
-                title="S2 frequency response to a harmonic lag moment (thesis Figs 2-13 to 2-15)",
-                study="s2", solver=S2_SOLVER),
-    dataset_job("s2_amplitude_1rev", S2_DATA["amplitude_1rev"], "rotorabs.studies.s2.absorber_amplitude_1rev",
-                {**S2["grid"], **S2_COMMON},
-                title="S2 1/rev absorber amplitude per degree of lag (thesis Figs 2-16 to 2-24)",
-                study="s2", solver=S2_SOLVER),
-    dataset_job("s2_table_5_3", S2_DATA["table_5-3"], "rotorabs.studies.s2.table_5_3_study",
-                {"nu_zeta_chapter_2": S2["table_5_3"]["nu_zeta_chapter_2"],
-                 "bounds": S2["table_5_3"]["identify_bounds"]},
-                title="S2 rigid-blade column of thesis Table 5-3 (alpha_f = 1, 27 cases)", study="s2",
-                solver=S2_SOLVER, inputs={"thesis_claims": THESIS_CLAIMS}),
-    *report_table("s2_table_5_3_files", "table_5-3", "5-3", "rotorabs.studies.s2.table_5_3_frame",
-                  {"table": S2_DATA["table_5-3"]}, caption=S2_TABLE_CAPTION, dataset=S2_DATA["table_5-3"],
-                  solver=S2_SOLVER),
-    *table_job("s2_claims", "results/tables/claims_s2.csv", "rotorabs.studies.s2.claims",
-               {"modal": S2_DATA["modal"], "amplitude": S2_DATA["amplitude_1rev"], "table": S2_DATA["table_5-3"],
-                "thesis_claims": THESIS_CLAIMS}, solver=S2_SOLVER),
-    *figure_job("s2_figures", "rotorabs.figures.chapter2", S2["figures"],
-                {k: S2_DATA[v] for k, v in (("modal", "modal"), ("frf", "frf"), ("amplitude", "amplitude_1rev"))},
-                s2_dataset, {k: S2[k] for k in ("nu_zeta", "zeta_L", "grid", "frf")}),
-]
+rule s2_frf:
+    """S2 frequency response to a harmonic lag moment, with and without absorber (Figs 2-13...2-15)."""
+    output:
+        S2_DATA["frf"],
+    params:
+        function="rotorabs.studies.s2.frequency_response",
+        kwargs=plain({**S2["frf"], **S2_COMMON}),
+        title="S2 frequency response to a harmonic lag moment (thesis Figs 2-13 to 2-15)",
+        solver=S2_SOLVER,
+    log:
+        "results/logs/s2_frf.log",
+    benchmark:
+        "results/benchmarks/s2_frf.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s2_amplitude_1rev:
+    """S2 1/rev absorber amplitude per degree of lag over the Table 2-4 grid (Figs 2-16...2-24)."""
+    output:
+        S2_DATA["amplitude_1rev"],
+    params:
+        function="rotorabs.studies.s2.absorber_amplitude_1rev",
+        kwargs=plain({**S2["grid"], **S2_COMMON}),
+        title="S2 1/rev absorber amplitude per degree of lag (thesis Figs 2-16 to 2-24)",
+        solver=S2_SOLVER,
+    log:
+        "results/logs/s2_amplitude_1rev.log",
+    benchmark:
+        "results/benchmarks/s2_amplitude_1rev.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s2_table_5_3:
+    """Rigid-blade column of thesis Table 5-3 at the Chapter-2 and the least-squares nu_zeta."""
+    input:
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        S2_DATA["table_5-3"],
+    params:
+        function="rotorabs.studies.s2.table_5_3_study",
+        kwargs=plain({"nu_zeta_chapter_2": S2["table_5_3"]["nu_zeta_chapter_2"],
+                      "bounds": S2["table_5_3"]["identify_bounds"]}),
+        title="S2 rigid-blade column of thesis Table 5-3 (alpha_f = 1, 27 cases)",
+        solver=S2_SOLVER,
+    log:
+        "results/logs/s2_table_5_3.log",
+    benchmark:
+        "results/benchmarks/s2_table_5_3.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s2_table_5_3_files:
+    """Table 5-3 (rigid column) as CSV and Markdown."""
+    input:
+        table=S2_DATA["table_5-3"],
+    output:
+        csv=S2_TABLE_5_3["csv"],
+        md=S2_TABLE_5_3["md"],
+    params:
+        function="rotorabs.studies.s2.table_5_3_frame",
+        kwargs={},
+        caption=S2_TABLE_5_3["caption"],
+        solver=S2_SOLVER,
+    log:
+        "results/logs/s2_table_5_3_files.log",
+    script:
+        "../scripts/write_table.py"
+
+
+rule s2_claims:
+    """S2 claims: every Chapter-2 number of the thesis against the S2 datasets."""
+    input:
+        modal=S2_DATA["modal"],
+        amplitude=S2_DATA["amplitude_1rev"],
+        table=S2_DATA["table_5-3"],
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        csv=REPORT_CLAIMS["S2"],
+    params:
+        function="rotorabs.studies.s2.claims",
+        kwargs={},
+        solver=S2_SOLVER,
+    log:
+        "results/logs/s2_claims.log",
+    script:
+        "../scripts/write_table.py"
+
+
+S2_TARGETS = [*S2_DATA.values(), *rules.s2_table_5_3_files.output, REPORT_CLAIMS["S2"],
+              *study_figure_dirs("s2")]

@@ -2,28 +2,105 @@
 S3 = config["s3"]
 S3_SOLVER = solver("rotorabs.studies.s3")
 S3_SWEEP = {k: S3[k] for k in ("rpm", "tuning_rpm", "label_rpm")}
-S3_ROTOR = {"rotor": repo_path(S3["rotor"])}
 S3_DATA = {k: f"results/s3/s3_{k}.nc" for k in ("sweep", "baseline", "sensitivity")}
-S3_STABILITY_CAPTION = "S3 stability: least-stable decay rate of each Table 3-5 case over the RPM sweep"
-REPORT_CLAIMS["S3"] = "results/tables/claims_s3.csv"
 S3_CASES = {"sweep": S3_DATA["sweep"], "baseline": S3_DATA["baseline"]}
+figure_families("s3", lambda family: family, lambda family: S3_CASES, S3)
+REPORT_CLAIMS["S3"] = "results/tables/claims_s3.csv"
+S3_STABILITY = report_table("s3_stability", "s3_stability",
+                            "S3 stability: least-stable decay rate of each Table 3-5 case over the RPM sweep",
+                            f"{S3_DATA['sweep']}, {S3_DATA['baseline']}")
 
-S3_TARGETS = [
-    dataset_job("s3_sweep", S3_DATA["sweep"], "rotorabs.studies.s3.rpm_sweep", {**S3["grid"], **S3_SWEEP},
-                title="S3 ground resonance RPM sweeps with radial absorbers (thesis Figs 3-4 to 3-21, Table 3-5)",
-                study="s3", solver=S3_SOLVER, inputs=S3_ROTOR),
-    dataset_job("s3_baseline", S3_DATA["baseline"], "rotorabs.studies.s3.rpm_sweep", S3_SWEEP,
-                title="S3 ground resonance RPM sweep of the baseline rotor without absorber (thesis Fig 3-3)",
-                study="s3", solver=S3_SOLVER, inputs=S3_ROTOR),
-    dataset_job("s3_sensitivity", S3_DATA["sensitivity"], "rotorabs.studies.s3.baseline_sensitivity",
-                {"rpm": S3["rpm"], "label_rpm": S3["label_rpm"], "factors": S3["sensitivity_factors"]},
-                title="S3 sensitivity of the baseline instability to the assumed flap and lag frequencies and "
-                "lag damping", study="s3", solver=S3_SOLVER, inputs=S3_ROTOR),
-    *report_table("s3_tables", "s3_stability", "s3_stability", "rotorabs.studies.s3.stability_table", S3_CASES,
-                  caption=S3_STABILITY_CAPTION, dataset=f"{S3_DATA['sweep']}, {S3_DATA['baseline']}",
-                  solver=S3_SOLVER),
-    *table_job("s3_claims", "results/tables/claims_s3.csv", "rotorabs.studies.s3.claims",
-               {**S3_CASES, "thesis_claims": THESIS_CLAIMS}, solver=S3_SOLVER),
-    *figure_job("s3_figures", "rotorabs.figures.chapter3", S3["figures"], S3_CASES,
-                lambda n: S3_DATA["baseline"] if n == "3-3" else f"{S3_DATA['sweep']}, {S3_DATA['baseline']}", S3),
-]
+
+rule s3_sweep:
+    """S3 ground-resonance RPM sweeps of the Table 3-5 absorber cases (thesis Figs 3-4...3-21)."""
+    input:
+        rotor=ROTORS["afdd"],
+    output:
+        S3_DATA["sweep"],
+    params:
+        function="rotorabs.studies.s3.rpm_sweep",
+        kwargs=plain({**S3["grid"], **S3_SWEEP}),
+        title="S3 ground resonance RPM sweeps with radial absorbers (thesis Figs 3-4 to 3-21, Table 3-5)",
+        solver=S3_SOLVER,
+    log:
+        "results/logs/s3_sweep.log",
+    benchmark:
+        "results/benchmarks/s3_sweep.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s3_baseline:
+    """S3 RPM sweep of the baseline rotor without absorber (thesis Fig 3-3)."""
+    input:
+        rotor=ROTORS["afdd"],
+    output:
+        S3_DATA["baseline"],
+    params:
+        function="rotorabs.studies.s3.rpm_sweep",
+        kwargs=plain(S3_SWEEP),
+        title="S3 ground resonance RPM sweep of the baseline rotor without absorber (thesis Fig 3-3)",
+        solver=S3_SOLVER,
+    log:
+        "results/logs/s3_baseline.log",
+    benchmark:
+        "results/benchmarks/s3_baseline.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s3_sensitivity:
+    """Sensitivity of the baseline instability to the assumed flap and lag frequencies and lag damping."""
+    input:
+        rotor=ROTORS["afdd"],
+    output:
+        S3_DATA["sensitivity"],
+    params:
+        function="rotorabs.studies.s3.baseline_sensitivity",
+        kwargs=plain({"rpm": S3["rpm"], "label_rpm": S3["label_rpm"], "factors": S3["sensitivity_factors"]}),
+        title="S3 sensitivity of the baseline instability to the assumed flap and lag frequencies and lag damping",
+        solver=S3_SOLVER,
+    log:
+        "results/logs/s3_sensitivity.log",
+    benchmark:
+        "results/benchmarks/s3_sensitivity.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s3_stability_table:
+    """S3 stability table: least-stable decay rate of every case, as CSV and Markdown."""
+    input:
+        **S3_CASES,
+    output:
+        csv=S3_STABILITY["csv"],
+        md=S3_STABILITY["md"],
+    params:
+        function="rotorabs.studies.s3.stability_table",
+        kwargs={},
+        caption=S3_STABILITY["caption"],
+        solver=S3_SOLVER,
+    log:
+        "results/logs/s3_stability_table.log",
+    script:
+        "../scripts/write_table.py"
+
+
+rule s3_claims:
+    """S3 claims: every Chapter-3 number of the thesis against the S3 sweeps."""
+    input:
+        **S3_CASES,
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        csv=REPORT_CLAIMS["S3"],
+    params:
+        function="rotorabs.studies.s3.claims",
+        kwargs={},
+        solver=S3_SOLVER,
+    log:
+        "results/logs/s3_claims.log",
+    script:
+        "../scripts/write_table.py"
+
+
+S3_TARGETS = [*S3_DATA.values(), *rules.s3_stability_table.output, REPORT_CLAIMS["S3"], *study_figure_dirs("s3")]

@@ -1,25 +1,83 @@
-# Study S4 (thesis Chapter 4): radial absorber vs embedded chordwise damper.
+# Study S4 (thesis Chapter 4): radial absorber vs embedded chordwise damper on the 2-dof rigid blade.
 S4 = config["s4"]
 S4_SOLVER = solver("rotorabs.studies.s4")
 S4_DATA = {"comparison": "results/s4/s4_comparison.nc", "sensitivity": "results/s4/s4_sensitivity.nc"}
-S4_SENSITIVITY_CAPTION = "S4: chordwise maxima (and the radial one) vs the unstated hinge offset e and damper offset c_a"
+figure_families("s4", lambda family: family, lambda family: {"comparison": S4_DATA["comparison"]},
+                {k: v for k, v in S4.items() if k != "figures"})
 REPORT_CLAIMS["S4"] = "results/tables/claims_s4.csv"
+S4_SENSITIVITY = report_table("s4_sensitivity", "s4_sensitivity",
+                              "S4: chordwise maxima (and the radial one) vs the unstated hinge offset e and damper "
+                              "offset c_a", S4_DATA["sensitivity"])
 
-S4_TARGETS = [
-    dataset_job("s4_comparison", S4_DATA["comparison"], "rotorabs.studies.s4.comparison",
-                {**S4["grid"], **{k: S4[k] for k in ("nu_zeta", "zeta_L", "e", "c_a", "chord")}},
-                title="S4 radial vs chordwise absorber on the 2-dof rigid blade (thesis Figs 4-3 to 4-26)",
-                study="s4", solver=S4_SOLVER),
-    dataset_job("s4_sensitivity", S4_DATA["sensitivity"], "rotorabs.studies.s4.sensitivity",
-                {**S4["sensitivity"], "nu_zeta": S4["nu_zeta"], "chord": S4["chord"]},
-                title="S4 sensitivity of the chordwise maxima to the hinge offset e and chordwise offset c_a",
-                study="s4", solver=S4_SOLVER),
-    *report_table("s4_sensitivity_files", "s4_sensitivity", "s4_sensitivity", "rotorabs.studies.s4.sensitivity_frame",
-                  {"sensitivity": S4_DATA["sensitivity"]}, caption=S4_SENSITIVITY_CAPTION,
-                  dataset=S4_DATA["sensitivity"], solver=S4_SOLVER),
-    *table_job("s4_claims", "results/tables/claims_s4.csv", "rotorabs.studies.s4.claims",
-               {"comparison_ds": S4_DATA["comparison"], "sensitivity_ds": S4_DATA["sensitivity"],
-                "thesis_claims": THESIS_CLAIMS}, solver=S4_SOLVER),
-    *figure_job("s4_figures", "rotorabs.figures.chapter4", S4["figures"], {"comparison": S4_DATA["comparison"]},
-                lambda n: S4_DATA["comparison"], S4),
-]
+
+rule s4_comparison:
+    """S4 radial vs chordwise absorber over the Table 2-4 grid plus the tip (thesis Figs 4-3...4-26)."""
+    output:
+        S4_DATA["comparison"],
+    params:
+        function="rotorabs.studies.s4.comparison",
+        kwargs=plain({**S4["grid"], **{k: S4[k] for k in ("nu_zeta", "zeta_L", "e", "c_a", "chord")}}),
+        title="S4 radial vs chordwise absorber on the 2-dof rigid blade (thesis Figs 4-3 to 4-26)",
+        solver=S4_SOLVER,
+    log:
+        "results/logs/s4_comparison.log",
+    benchmark:
+        "results/benchmarks/s4_comparison.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s4_sensitivity:
+    """Sensitivity of the chordwise maxima to the unstated hinge offset e and damper offset c_a."""
+    output:
+        S4_DATA["sensitivity"],
+    params:
+        function="rotorabs.studies.s4.sensitivity",
+        kwargs=plain({**S4["sensitivity"], "nu_zeta": S4["nu_zeta"], "chord": S4["chord"]}),
+        title="S4 sensitivity of the chordwise maxima to the hinge offset e and chordwise offset c_a",
+        solver=S4_SOLVER,
+    log:
+        "results/logs/s4_sensitivity.log",
+    benchmark:
+        "results/benchmarks/s4_sensitivity.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s4_sensitivity_files:
+    """The S4 sensitivity table as CSV and Markdown."""
+    input:
+        sensitivity=S4_DATA["sensitivity"],
+    output:
+        csv=S4_SENSITIVITY["csv"],
+        md=S4_SENSITIVITY["md"],
+    params:
+        function="rotorabs.studies.s4.sensitivity_frame",
+        kwargs={},
+        caption=S4_SENSITIVITY["caption"],
+        solver=S4_SOLVER,
+    log:
+        "results/logs/s4_sensitivity_files.log",
+    script:
+        "../scripts/write_table.py"
+
+
+rule s4_claims:
+    """S4 claims: every Chapter-4 number of the thesis against the S4 datasets."""
+    input:
+        comparison_ds=S4_DATA["comparison"],
+        sensitivity_ds=S4_DATA["sensitivity"],
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        csv=REPORT_CLAIMS["S4"],
+    params:
+        function="rotorabs.studies.s4.claims",
+        kwargs={},
+        solver=S4_SOLVER,
+    log:
+        "results/logs/s4_claims.log",
+    script:
+        "../scripts/write_table.py"
+
+
+S4_TARGETS = [*S4_DATA.values(), *rules.s4_sensitivity_files.output, REPORT_CLAIMS["S4"], *study_figure_dirs("s4")]

@@ -4,5 +4,5 @@ from rotorabs.jobs import compute_dataset, start_log
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 start_log(sm.log[0])
-compute_dataset(sm.params.function, sm.params.kwargs, dict(sm.input.items()), sm.output[0],
-                title=sm.params.title, study=sm.params.study, solver=sm.params.solver)
+compute_dataset(sm.params.function, sm.params.kwargs, dict(sm.input.items()), sm.output[0], title=sm.params.title,
+                solver=sm.params.solver)

@@ -1,7 +1,8 @@
-"""Snakemake job: draw thesis figures from datasets (PNG and PDF)."""
+"""Snakemake job: draw one figure family from its datasets into the family's folder."""
 
 from rotorabs.jobs import make_figures, start_log
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 start_log(sm.log[0])
-make_figures(sm.params.module, sm.params.numbers, dict(sm.input.items()), list(sm.output))
+make_figures(sm.params.module, sm.params.numbers, dict(sm.input.items()), sm.output[0], formats=sm.params.formats,
+             dpi=sm.params.dpi)

@@ -1,8 +1,9 @@
 """Snakemake job: the reproduction report (HTML) and the claims scorecard (CSV)."""
 
-from rotorabs.jobs import start_log, write_report
+from rotorabs.jobs import start_log
+from rotorabs.report import build
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 start_log(sm.log[0])
-write_report(sm.params.figures, sm.params.tables, sm.params.claims, sm.input.thesis_claims, sm.input.captions,
-             sm.input.afdd, sm.input.hart1, sm.output.html, sm.output.csv)
+build(sm.params.figures, sm.params.tables, sm.params.claims, sm.input.thesis_claims, sm.input.captions,
+      sm.params.rotors, sm.params.datasets, sm.output.html, sm.output.csv)

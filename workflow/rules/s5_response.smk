@@ -1,0 +1,216 @@
+# Study S5 part 2 (thesis Sections 5.6-5.9) and SD (Appendix D): aeroelastic response of the elastic
+# blade with the absorber, propulsive trim, blade and hub loads, the waterbed FRF; the S5 claims.
+S5R = S5["response"]
+S5R_SOLVER = solver("rotorabs.studies.s5_response")
+S5R_DATA = {
+    "bo105_trim": "results/s5/s5_bo105_trim.nc",
+    "hart1_trim": "results/s5/s5_hart1_trim.nc",
+    "bo105_sweep": "results/s5/s5_bo105_sweep.nc",
+    "hart1_sweep": "results/s5/s5_hart1_sweep.nc",
+    "waterbed": "results/sd/sd_waterbed.nc",
+}
+S5R_SWEEPS = {k: S5R_DATA[k] for k in ("bo105_sweep", "hart1_sweep")}
+
+
+def s5_figure_module(family):
+    """Drawing module of an S5/SD family: the views of one kind share it (s5_root_drag_shear -> s5_root)."""
+    for module in ("s5_root", "s5_spanwise", "s5_hub"):
+        if family.startswith(module + "_"):
+            return module
+    return family
+
+
+def s5_figure_data(family):
+    if family == "s5_modes":
+        return {"fig_5_5": S5_DATA["fig_5-5"]}
+    if family == "sd_frf":
+        return {"waterbed": S5R_DATA["waterbed"]}
+    return S5R_SWEEPS
+
+
+figure_families("s5", s5_figure_module, s5_figure_data, {"fig_5_5": S5["fig_5_5"], "response": S5R})
+S5R_TABLES = {
+    "5-2": report_table("5-2", "table_5-2", "Table 5-2: baseline BO-105-type trim at mu = 0.35",
+                        S5R_DATA["bo105_trim"]),
+    "5-4": report_table("5-4", "table_5-4", "Table 5-4: baseline HART I trim at mu = 0.35", S5R_DATA["hart1_trim"]),
+    "percentages": report_table("s5_percentages", "s5_percentages", "Section 5.8: the chapter's percentages "
+                                "(changes of responses and loads against the baseline)",
+                                f"{S5R_DATA['bo105_sweep']}, {S5R_DATA['hart1_sweep']}"),
+}
+
+
+rule s5_bo105_trim:
+    """Baseline BO-105-type propulsive trim at mu = 0.35 (thesis Table 5-2)."""
+    input:
+        rotor=ROTORS["bo105"],
+    output:
+        S5R_DATA["bo105_trim"],
+    params:
+        function="rotorabs.studies.s5_response.bo105_baseline_trim",
+        kwargs=plain(S5R["bo105_trim"]),
+        title="BO-105-type baseline propulsive trim at mu = 0.35 (thesis Table 5-2)",
+        solver=S5R_SOLVER,
+    log:
+        "results/logs/s5_bo105_trim.log",
+    benchmark:
+        "results/benchmarks/s5_bo105_trim.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s5_hart1_trim:
+    """Baseline HART I propulsive trim at mu = 0.35 (thesis Table 5-4)."""
+    input:
+        rotor=ROTORS["hart1"],
+    output:
+        S5R_DATA["hart1_trim"],
+    params:
+        function="rotorabs.studies.s5_response.hart1_baseline_trim",
+        kwargs=plain(S5R["hart1_trim"]),
+        title="HART I baseline propulsive trim at mu = 0.35 (thesis Table 5-4)",
+        solver=S5R_SOLVER,
+    log:
+        "results/logs/s5_hart1_trim.log",
+    benchmark:
+        "results/benchmarks/s5_hart1_trim.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s5_bo105_sweep:
+    """BO-105-type blade responses, blade and hub loads with absorbers at the baseline controls."""
+    input:
+        rotor=ROTORS["bo105"],
+        trim=S5R_DATA["bo105_trim"],
+    output:
+        S5R_DATA["bo105_sweep"],
+    params:
+        function="rotorabs.studies.s5_response.bo105_absorber_sweep",
+        kwargs=plain(S5R["bo105_sweep"]),
+        title="BO-105-type blade responses, blade and hub loads with absorbers at the baseline controls",
+        solver=S5R_SOLVER,
+    log:
+        "results/logs/s5_bo105_sweep.log",
+    benchmark:
+        "results/benchmarks/s5_bo105_sweep.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s5_hart1_sweep:
+    """HART I blade responses, blade and hub loads with absorbers at the baseline controls."""
+    input:
+        rotor=ROTORS["hart1"],
+        trim=S5R_DATA["hart1_trim"],
+    output:
+        S5R_DATA["hart1_sweep"],
+    params:
+        function="rotorabs.studies.s5_response.hart1_absorber_sweep",
+        kwargs=plain(S5R["hart1_sweep"]),
+        title="HART I blade responses, blade and hub loads with absorbers at the baseline controls",
+        solver=S5R_SOLVER,
+    log:
+        "results/logs/s5_hart1_sweep.log",
+    benchmark:
+        "results/benchmarks/s5_hart1_sweep.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule sd_waterbed:
+    """Elastic blade FRF with and without the absorber (thesis Appendix D, Figs D-1, D-2)."""
+    input:
+        rotor=ROTORS["bo105"],
+    output:
+        S5R_DATA["waterbed"],
+    params:
+        function="rotorabs.studies.s5_response.waterbed_frf",
+        kwargs=plain(S5R["waterbed"]),
+        title="Elastic blade FRF with and without the absorber (thesis Appendix D, Figs D-1, D-2)",
+        solver=S5R_SOLVER,
+    log:
+        "results/logs/sd_waterbed.log",
+    benchmark:
+        "results/benchmarks/sd_waterbed.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s5_table_5_2_files:
+    """Table 5-2 (BO-105-type trim) as CSV and Markdown."""
+    input:
+        trim=S5R_DATA["bo105_trim"],
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        csv=S5R_TABLES["5-2"]["csv"],
+        md=S5R_TABLES["5-2"]["md"],
+    params:
+        function="rotorabs.studies.s5_response.table_5_2_frame",
+        kwargs={},
+        caption=S5R_TABLES["5-2"]["caption"],
+        solver=S5R_SOLVER,
+    log:
+        "results/logs/s5_table_5_2_files.log",
+    script:
+        "../scripts/write_table.py"
+
+
+rule s5_table_5_4_files:
+    """Table 5-4 (HART I trim) as CSV and Markdown."""
+    input:
+        trim=S5R_DATA["hart1_trim"],
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        csv=S5R_TABLES["5-4"]["csv"],
+        md=S5R_TABLES["5-4"]["md"],
+    params:
+        function="rotorabs.studies.s5_response.table_5_4_frame",
+        kwargs={},
+        caption=S5R_TABLES["5-4"]["caption"],
+        solver=S5R_SOLVER,
+    log:
+        "results/logs/s5_table_5_4_files.log",
+    script:
+        "../scripts/write_table.py"
+
+
+rule s5_percentages_files:
+    """The percentages of Section 5.8 (responses and loads against the baseline) as CSV and Markdown."""
+    input:
+        **S5R_SWEEPS,
+    output:
+        csv=S5R_TABLES["percentages"]["csv"],
+        md=S5R_TABLES["percentages"]["md"],
+    params:
+        function="rotorabs.studies.s5_response.percentages_frame",
+        kwargs={},
+        caption=S5R_TABLES["percentages"]["caption"],
+        solver=S5R_SOLVER,
+    log:
+        "results/logs/s5_percentages_files.log",
+    script:
+        "../scripts/write_table.py"
+
+
+rule s5_claims:
+    """S5 claims: every Chapter-5 number of the thesis against the S5 datasets."""
+    input:
+        table_5_5=S5_DATA["table_5-5"],
+        table_5_3_elastic=S5_DATA["table_5-3_elastic"],
+        table_5_6=S5_DATA["table_5-6"],
+        **{k: S5R_DATA[k] for k in ("bo105_trim", "bo105_sweep", "hart1_trim", "hart1_sweep")},
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        csv=REPORT_CLAIMS["S5"],
+    params:
+        function="rotorabs.studies.s5_claims.claims",
+        kwargs={},
+        solver=solver("rotorabs.studies.s5_claims"),
+    log:
+        "results/logs/s5_claims.log",
+    script:
+        "../scripts/write_table.py"
+
+
+S5_TARGETS += [*S5R_DATA.values(), *(f for t in S5R_TABLES.values() for f in (t["csv"], t["md"])),
+               REPORT_CLAIMS["S5"], *study_figure_dirs("s5")]

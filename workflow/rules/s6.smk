@@ -1,0 +1,83 @@
+# Study S6 (thesis Chapter 6): device concepts on the BO-105-type rotor: the fluid-elastic absorber,
+# the piecewise nonlinear spring and the Euler (post-buckled) spring.
+S6 = config["s6"]
+S6_SOLVER = solver("rotorabs.studies.s6")
+S6_DATA = {k: f"results/s6/s6_{k}.nc" for k in ("fluid_elastic", "nonlinear_spring", "euler_spring")}
+figure_families("s6", lambda family: family, lambda family: {family.removeprefix("s6_"): S6_DATA[family.removeprefix("s6_")]}, S6)
+REPORT_CLAIMS["S6"] = "results/tables/claims_s6.csv"
+
+
+rule s6_fluid_elastic:
+    """Radial fluid-elastic absorber: lag damping over tuning mass and port ratio (thesis Eq. 6.2)."""
+    output:
+        S6_DATA["fluid_elastic"],
+    params:
+        function="rotorabs.studies.s6.fluid_elastic",
+        kwargs=plain(S6["fluid_elastic"]),
+        title="S6 radial fluid-elastic absorber: lag damping over tuning mass and port ratio (Eq. 6.2)",
+        solver=S6_SOLVER,
+    log:
+        "results/logs/s6_fluid_elastic.log",
+    benchmark:
+        "results/benchmarks/s6_fluid_elastic.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s6_nonlinear_spring:
+    """Piecewise nonlinear spring: start-up and impulse time histories (thesis Figs 6-3...6-5)."""
+    input:
+        rotor=ROTORS["bo105"],
+    output:
+        S6_DATA["nonlinear_spring"],
+    params:
+        function="rotorabs.studies.s6.nonlinear_spring",
+        kwargs=plain(S6["nonlinear_spring"]),
+        title="S6 piecewise nonlinear spring: start-up and impulse time histories (Figs 6-3 to 6-5)",
+        solver=S6_SOLVER,
+    log:
+        "results/logs/s6_nonlinear_spring.log",
+    benchmark:
+        "results/benchmarks/s6_nonlinear_spring.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s6_euler_spring:
+    """Euler (post-buckled) spring: force-displacement over RPM and spin-up (thesis Fig 6-7)."""
+    input:
+        rotor=ROTORS["bo105"],
+    output:
+        S6_DATA["euler_spring"],
+    params:
+        function="rotorabs.studies.s6.euler_spring",
+        kwargs=plain(S6["euler_spring"]),
+        title="S6 Euler (post-buckled) spring: force-displacement over RPM and spin-up (Fig 6-7)",
+        solver=S6_SOLVER,
+    log:
+        "results/logs/s6_euler_spring.log",
+    benchmark:
+        "results/benchmarks/s6_euler_spring.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s6_claims:
+    """S6 claims: every Chapter-6 number of the thesis against the S6 datasets."""
+    input:
+        fluid=S6_DATA["fluid_elastic"],
+        nonlinear=S6_DATA["nonlinear_spring"],
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        csv=REPORT_CLAIMS["S6"],
+    params:
+        function="rotorabs.studies.s6.claims",
+        kwargs=plain(S6["fluid_elastic_limits"]),
+        solver=S6_SOLVER,
+    log:
+        "results/logs/s6_claims.log",
+    script:
+        "../scripts/write_table.py"
+
+
+S6_TARGETS = [*S6_DATA.values(), REPORT_CLAIMS["S6"], *study_figure_dirs("s6")]

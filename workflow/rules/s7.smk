@@ -1,0 +1,64 @@
+# Study S7 (thesis Chapter 7): the energy the absorber's damper dissipates, for energy harvesting.
+S7 = config["s7"]
+S7_SOLVER = solver("rotorabs.studies.s7")
+S7_DATA = {k: f"results/s7/s7_{k}.nc" for k in ("energy", "power_map")}
+figure_families("s7", lambda family: family, lambda family: S7_DATA, S7)
+REPORT_CLAIMS["S7"] = "results/tables/claims_s7.csv"
+
+
+rule s7_energy:
+    """Energy dissipated per cycle and power of the damper, BO-105-type rotor (thesis Eq. 7.1)."""
+    input:
+        rotor=ROTORS["bo105"],
+    output:
+        S7_DATA["energy"],
+    params:
+        function="rotorabs.studies.s7.energy",
+        kwargs=plain(S7["energy"]),
+        title="S7 energy dissipated per cycle and power, BO-105-type rotor (Eq. 7.1)",
+        solver=S7_SOLVER,
+    log:
+        "results/logs/s7_energy.log",
+    benchmark:
+        "results/benchmarks/s7_energy.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s7_power_map:
+    """Dissipated power over the S2 absorber grid."""
+    input:
+        rotor=ROTORS["bo105"],
+    output:
+        S7_DATA["power_map"],
+    params:
+        function="rotorabs.studies.s7.power_map",
+        kwargs=plain(S7["power_map"]),
+        title="S7 dissipated power over the S2 absorber grid",
+        solver=S7_SOLVER,
+    log:
+        "results/logs/s7_power_map.log",
+    benchmark:
+        "results/benchmarks/s7_power_map.tsv"
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s7_claims:
+    """S7 claims: the Chapter-7 energy and power against the S7 energy dataset."""
+    input:
+        energy_ds=S7_DATA["energy"],
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        csv=REPORT_CLAIMS["S7"],
+    params:
+        function="rotorabs.studies.s7.claims",
+        kwargs={},
+        solver=S7_SOLVER,
+    log:
+        "results/logs/s7_claims.log",
+    script:
+        "../scripts/write_table.py"
+
+
+S7_TARGETS = [*S7_DATA.values(), REPORT_CLAIMS["S7"], *study_figure_dirs("s7")]

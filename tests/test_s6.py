@@ -48,7 +48,7 @@ def test_eq_6_2_structure():
     assert C[0, 1] == pytest.approx(-6 * 0.05 * a * mc)
     assert K[1, 1] == pytest.approx(me * 0.49)
     assert fe.static_offset(a, 1.0, 0.7, mu, G) == pytest.approx(a * mc / (me * 0.49))
-    f = fe.derive("retuned")["f"]
+    f = fe_derivation.derive("retuned")["f"]
     names = {p.name: p for p in fe_derivation.PARAMETERS}
     assert float(f[1].subs({names["a"]: a, names["mu_t"]: mu, names["G"]: G})) == pytest.approx(a * mc)
 

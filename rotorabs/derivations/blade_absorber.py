@@ -46,7 +46,7 @@ from functools import cache
 import sympy as sp
 
 PARAMETERS = sp.symbols("m_a a x_s k_a c_a beta_p", real=True)
-"""Nondimensional absorber parameters, in the order the compiled functions take them."""
+"""Nondimensional absorber parameters, in the order the generated functions take them."""
 
 COORDINATES = ("v", "w", "x")
 """Local coordinates: lag and flap deflection of the blade at the absorber station, absorber slide."""

@@ -167,7 +167,8 @@ def _function_text(module: Module, function: Function) -> str:
     for (name, i, j, _), expr in zip(entries, reduced, strict=True):
         index = f"..., {i}, {j}" if isinstance(outputs[name], sp.MatrixBase) else "..."
         lines.append(f"    {name}[{index}] = {_PRINTER.doprint(expr)}")
-    lines.append(f"    return {{{', '.join(f'{chr(34)}{n}{chr(34)}: {n}' for n in matrices)}}}")
+    pairs = ", ".join(f'"{n}": {n}' for n in matrices)
+    lines.append(f"    return {{{pairs}}}")
     return "\n".join(lines)
 
 

@@ -53,7 +53,7 @@ import sympy as sp
 from rotorabs.derivations import lagrange
 
 PARAMETERS = sp.symbols("a zeta_a alpha_m alpha_f nu_zeta zeta_L mu_t G", real=True)
-"""Nondimensional parameters, in the order the compiled functions take them."""
+"""Nondimensional parameters, in the order the generated functions take them."""
 
 SPRING_CONVENTIONS = ("retuned", "chapter2")
 

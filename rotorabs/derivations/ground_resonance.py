@@ -96,7 +96,7 @@ PARAMETERS = sp.symbols(
     "gamma theta_0 lambda_i cd_a i_x i_y c_x c_y k_x k_y",
     real=True,
 )
-"""Nondimensional parameters, in the order the compiled functions take them."""
+"""Nondimensional parameters, in the order the generated functions take them."""
 
 COORDINATES = ("beta_1c", "beta_1s", "zeta_1c", "zeta_1s", "x_1c", "x_1s", "alpha_x", "alpha_y")
 """Fixed-frame coordinates of the 8 x 8 system, in matrix order."""

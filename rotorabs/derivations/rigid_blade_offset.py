@@ -54,10 +54,10 @@ import sympy as sp
 from rotorabs.derivations import lagrange
 
 CHORDWISE_PARAMETERS = sp.symbols("r_c c_a e zeta_a alpha_m alpha_f nu_zeta zeta_L", real=True)
-"""Parameters of the chordwise model, in the order the compiled functions take them."""
+"""Parameters of the chordwise model, in the order the generated functions take them."""
 
 RADIAL_PARAMETERS = sp.symbols("a e zeta_a alpha_m alpha_f nu_zeta zeta_L", real=True)
-"""Parameters of the radial model with hinge offset, in compiled-function order."""
+"""Parameters of the radial model with hinge offset, in the order the generated functions take them."""
 
 _DIM = dict(zip(("m", "R", "Omega", "m_a", "k_zeta", "c_zeta", "k_a", "c_damp"),
                 sp.symbols("m R Omega m_a k_zeta c_zeta k_a c_damp", positive=True), strict=True))

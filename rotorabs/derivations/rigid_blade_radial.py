@@ -34,7 +34,7 @@ from rotorabs.derivations.rigid_blade_offset import RADIAL_PARAMETERS, derive_ra
 
 _E = RADIAL_PARAMETERS[1]
 PARAMETERS = tuple(p for p in RADIAL_PARAMETERS if p is not _E)
-"""Nondimensional parameters ``a, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L``, in compiled order."""
+"""Nondimensional parameters ``a, zeta_a, alpha_m, alpha_f, nu_zeta, zeta_L``, in generated-function order."""
 
 
 @cache

@@ -1,12 +1,10 @@
-"""Study S4: radial vs chordwise absorber datasets, claims and figures (thesis Chapter 4)."""
+"""Study S4: radial vs chordwise absorber datasets and claims (thesis Chapter 4; figures: test_figures.py)."""
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
 from rotorabs.claims import REPRODUCED, load_thesis_claims
 from rotorabs.datasets import check_conventions
-from rotorabs.figures import chapter4
 from rotorabs.studies import s2, s4
 from rotorabs.studies.two_dof import RAD_TO_DEG
 
@@ -108,25 +106,3 @@ def test_claims_cover_every_s4_row(claims):
     expected = load_thesis_claims(THESIS_CLAIMS).query("study == 'S4'")["id"]
     assert sorted(claims.index) == sorted(expected)
     assert "not covered" not in set(claims["status"])
-
-
-def test_figure_map():
-    assert list(chapter4.FIGURES) == [f"4-{k}" for k in range(3, 27)]
-    assert chapter4.FIGURES["4-5"] == {"kind": "damping", "a": 0.7, "zeta_a": 0.3}
-    assert chapter4.FIGURES["4-7"] == {"kind": "damping", "a": 0.5, "zeta_a": 0.5}
-    assert chapter4.FIGURES["4-14"] == {"kind": "damping", "a": 1.0, "zeta_a": 0.7}
-    assert chapter4.FIGURES["4-17"] == {"kind": "amplitude", "a": 0.7, "zeta_a": 0.3}
-    assert chapter4.FIGURES["4-24"] == {"kind": "amplitude", "a": 1.0, "zeta_a": 0.3}
-
-
-def test_figures_draw(comparison):
-    fig = chapter4.draw({"comparison": comparison}, "4-3")
-    ax = fig.axes[0]
-    assert "alpha_f" in ax.get_xlabel() and "Damping" in ax.get_ylabel()
-    # 2 absorbers x 5 mass ratios x 2 modes of data lines
-    assert sum(len(line.get_xdata()) > 0 for line in ax.get_lines()) >= 20
-    plt.close(fig)
-    fig = chapter4.draw({"comparison": comparison}, "4-17")
-    assert len(fig.axes) == 3  # (a), (b) and the chord axis of (b)
-    assert "%c" in fig.axes[2].get_ylabel()
-    plt.close(fig)

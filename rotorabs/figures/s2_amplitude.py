@@ -44,4 +44,5 @@ def amplitude_figure(amplitude, zeta_a, a):
 
 def draw(datasets: dict, number: str):
     """Thesis figure ``number`` (2-16 ... 2-24) from ``{"amplitude": dataset}``."""
-    return amplitude_figure(datasets["amplitude"], **figure_spec(FIGURES, number, __name__))
+    spec = figure_spec(FIGURES, number, __name__)
+    return amplitude_figure(datasets["amplitude"], **spec)

@@ -63,4 +63,5 @@ def modal_figure(modal, a, zeta_a):
 
 def draw(datasets: dict, number: str):
     """Thesis figure ``number`` (2-4 ... 2-12) from ``{"modal": dataset}``."""
-    return modal_figure(datasets["modal"], **figure_spec(FIGURES, number, __name__))
+    spec = figure_spec(FIGURES, number, __name__)
+    return modal_figure(datasets["modal"], **spec)

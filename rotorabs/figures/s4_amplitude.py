@@ -55,4 +55,5 @@ def amplitude_figure(ds, a, zeta_a):
 
 def draw(datasets: dict, number: str):
     """Thesis figure ``number`` (4-15 ... 4-26) from ``{"comparison": dataset}``."""
-    return amplitude_figure(datasets["comparison"], **figure_spec(FIGURES, number, __name__))
+    spec = figure_spec(FIGURES, number, __name__)
+    return amplitude_figure(datasets["comparison"], **spec)

@@ -56,4 +56,5 @@ def damping_figure(ds, a, zeta_a):
 
 def draw(datasets: dict, number: str):
     """Thesis figure ``number`` (4-3 ... 4-14) from ``{"comparison": dataset}``."""
-    return damping_figure(datasets["comparison"], **figure_spec(FIGURES, number, __name__))
+    spec = figure_spec(FIGURES, number, __name__)
+    return damping_figure(datasets["comparison"], **spec)

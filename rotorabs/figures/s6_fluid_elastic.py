@@ -48,4 +48,5 @@ def fluid_map_figure(ds, spring="retuned", static_limit=0.017):
 
 def draw(datasets: dict, number: str):
     """Figure ``number`` (6-fluid-elastic-map) from ``{"fluid_elastic": dataset}``."""
-    return fluid_map_figure(datasets["fluid_elastic"], **figure_spec(FIGURES, number, __name__))
+    spec = figure_spec(FIGURES, number, __name__)
+    return fluid_map_figure(datasets["fluid_elastic"], **spec)

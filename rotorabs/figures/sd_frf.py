@@ -47,4 +47,5 @@ def frf_figure(ds, spec):
 
 def draw(datasets: dict, number: str):
     """Thesis figure ``number`` (D-1, D-2) from ``{"waterbed": dataset}``."""
-    return frf_figure(datasets["waterbed"], figure_spec(FIGURES, number, __name__))
+    spec = figure_spec(FIGURES, number, __name__)
+    return frf_figure(datasets["waterbed"], spec)

@@ -34,4 +34,5 @@ def comparison_figure(ds, title):
 
 def draw(datasets: dict, number: str):
     """Thesis figure ``number`` (E-3) from ``{"comparison": dataset}``."""
-    return comparison_figure(datasets["comparison"], se_style.title(number, figure_spec(FIGURES, number, __name__)))
+    spec = figure_spec(FIGURES, number, __name__)
+    return comparison_figure(datasets["comparison"], se_style.title(number, spec))

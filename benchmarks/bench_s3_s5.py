@@ -7,30 +7,24 @@ Run as a script: ``python benchmarks/bench_s3_s5.py``.
   and the 27-case Table 5-3 sweep batched against the same 27 cases one by one.
 """
 
-from pathlib import Path
 
 import numpy as np
 import scipy.linalg as sl
-import yaml
 from timing import best_of
 
+from rotorabs import rotors
 from rotorabs.models import ground_resonance as gr
 from rotorabs.studies import s3, s5_modes
 
-REPO = Path(__file__).resolve().parents[1]
-
-
-
 
 def bench_s3():
-    rotor = yaml.safe_load((REPO / "config/rotors/afdd.yaml").read_text())
+    rotor = rotors.load("afdd").values()
     rpm = np.linspace(200, 1000, 321)
     grid = ([0.3, 0.5, 0.7], [0.3, 0.5], [0.01, 0.03, 0.05])
-    s3.rpm_sweep(rotor, rpm[:3])  # compile the derivation once
 
     def batched():
-        s3.rpm_sweep(rotor, rpm, *grid)
-        s3.rpm_sweep(rotor, rpm)
+        s3.rpm_sweep(rpm, *grid, rotor=rotor)
+        s3.rpm_sweep(rpm, rotor=rotor)
 
     t_batched = best_of(batched)
     # plain baseline: one case and one rpm at a time, the matrices built per point and solved by scipy

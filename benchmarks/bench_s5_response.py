@@ -8,8 +8,8 @@ Run as a script: ``python benchmarks/bench_s5_response.py``.
 - One full propulsive trim (Table 5-2; includes the set-up: assembly, modes) for 6 and 20 elements. No plain
   baseline is run: a trim on time-integrated responses would cost (number of response evaluations) x (time
   integration), printed as an estimate.
-- The whole BO-105 S5 sweep (27 cases + baseline) in one job, and as three per-station slices merged with
-  ``merge_sweeps`` (the workflow's split); the time-integration estimate is 28 x the measured per-case time.
+- The whole BO-105 S5 sweep (27 cases + baseline) as the workflow runs it, in one job; the time-integration
+  estimate is 28 x the measured per-case time.
 """
 
 import time
@@ -65,23 +65,9 @@ def bench_sweep(trim_ds, t_ti_case):
     t0 = time.perf_counter()
     full = s5.bo105_absorber_sweep(trim=trim_ds)
     t_full = time.perf_counter() - t0
-    slices, t_slices = {}, []
-    for a in (0.3, 0.5, 0.7):
-        t0 = time.perf_counter()
-        slices[f"a_{a:g}".replace(".", "p")] = s5.bo105_absorber_sweep(a=a, trim=trim_ds)
-        t_slices.append(time.perf_counter() - t0)
-    t0 = time.perf_counter()
-    merged = s5.merge_sweeps(**slices)
-    t_merge = time.perf_counter() - t0
-    same = all(np.allclose(merged[v], full[v], equal_nan=True) for v in full.data_vars)
     n_cases = full.sizes["a"] * full.sizes["zeta_a"] * (full.sizes["alpha_m"] - 1) + 1
     print(f"S5 BO-105 sweep, {n_cases} cases (27 + baseline), 6 elements, 72 azimuths, 41 stations:")
     print(f"  one job                                              : {t_full:8.2f} s")
-    print(f"  three per-station slices (9 cases + baseline each)   : {' + '.join(f'{t:.2f}' for t in t_slices)} s")
-    two_cores = max(t_slices[0] + t_slices[2], t_slices[1])
-    print(f"  merge_sweeps                                         : {t_merge * 1e3:8.1f} ms"
-          f"  (equal to one job: {same})")
-    print(f"  two cores (slices 2 + 1)                             : {two_cores:8.2f} s  (from the slice times)")
     print(f"  estimate with time integration (28 x {t_ti_case:4.1f} s)        : {n_cases * t_ti_case:8.0f} s")
 
 

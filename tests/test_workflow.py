@@ -1,32 +1,40 @@
-"""The real Snakemake workflow on the coarse test configuration, in a temporary directory."""
+"""The real Snakemake workflow on the coarse test overlay, in a copy of the repository.
+
+The copy is what a fresh clone holds (the files git tracks or would track); the workflow runs in it
+with the default working directory, as a user runs it.
+"""
 
 import hashlib
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 import yaml
 
+from rotorabs.claims import load_thesis_claims
 from rotorabs.datasets import open_dataset
 from rotorabs.studies import s2
 
 REPO = Path(__file__).resolve().parents[1]
-TEST_CONFIG = REPO / "config" / "test.yaml"
+TEST_CONFIG = "config/test.yaml"
 pytestmark = pytest.mark.workflow
 
 
-def snakemake(workdir, *args, configfile=TEST_CONFIG):
-    cmd = [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile"), "-d", str(workdir),
-           "--configfile", str(configfile), "--cores", "2", *args]
-    return subprocess.run(cmd, capture_output=True, text=True, cwd=workdir)
+def snakemake(checkout, *args, configfiles=(TEST_CONFIG,)):
+    cmd = [sys.executable, "-m", "snakemake", "--cores", "2", *(["--configfile", *configfiles] if configfiles else []),
+           *args]
+    return subprocess.run(cmd, capture_output=True, text=True, cwd=checkout)
 
 
 def planned_jobs(result):
     """Rule -> count from a dry run's 'Job stats' table (empty when nothing is to be done)."""
     text = result.stdout + result.stderr
+    assert result.returncode == 0, text[-3000:]
     if "Nothing to be done" in text:
         return {}
     block = text.split("Job stats:", 1)[1]
@@ -39,131 +47,218 @@ def planned_jobs(result):
     return jobs
 
 
-def digests(workdir):
-    return {p.relative_to(workdir).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
-            for p in sorted((workdir / "results").rglob("*")) if p.is_file() and "logs" not in p.parts}
+def digests(checkout):
+    return {p.relative_to(checkout).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
+            for p in sorted((checkout / "results").rglob("*"))
+            if p.is_file() and not {"logs", "benchmarks"} & set(p.parts)}
+
+
+def copy_of_repository(target: Path) -> Path:
+    """The files of a fresh clone of the repository (tracked, or new and not ignored) under ``target``."""
+    files = subprocess.run(["git", "ls-files", "-co", "--exclude-standard"], cwd=REPO, capture_output=True,
+                           text=True, check=True).stdout.split("\n")
+    for name in filter(None, files):
+        source = REPO / name
+        if source.is_file():
+            (target / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(source, target / name)
+    return target
+
+
+def overlay(tmp_path, name, data):
+    path = tmp_path / name
+    path.write_text(yaml.safe_dump(data))
+    return str(path)
 
 
 @pytest.fixture(scope="module")
-def workdir(tmp_path_factory):
-    wd = tmp_path_factory.mktemp("workflow")
+def checkout(tmp_path_factory):
+    wd = copy_of_repository(tmp_path_factory.mktemp("checkout"))
     result = snakemake(wd)
     assert result.returncode == 0, result.stderr[-3000:]
     return wd
 
 
-def test_outputs_and_datasets(workdir):
-    modal = open_dataset(workdir / "results/s2/s2_modal.nc")
-    cfg = yaml.safe_load(TEST_CONFIG.read_text())["s2"]
-    assert modal.sizes["alpha_f"] == cfg["grid"]["alpha_f"]["num"]
-    assert list(modal["a"].values) == cfg["grid"]["a"]
+def merged_test_config():
+    def merge(base, extra):
+        for k, v in extra.items():
+            base[k] = merge(base[k], v) if isinstance(v, dict) and isinstance(base.get(k), dict) else v
+        return base
+
+    return merge(yaml.safe_load((REPO / "config/config.yaml").read_text()),
+                 yaml.safe_load((REPO / TEST_CONFIG).read_text()))
+
+
+def test_overlay_is_merged_onto_the_default(checkout):
+    cfg = merged_test_config()
+    modal = open_dataset(checkout / "results/s2/s2_modal.nc")
+    # from the overlay
+    assert modal.sizes["alpha_f"] == cfg["s2"]["grid"]["alpha_f"]["num"] == 21
+    assert list(modal["a"].values) == cfg["s2"]["grid"]["a"]
+    # from the default only (the overlay does not state them)
+    assert "nu_zeta" not in yaml.safe_load((REPO / TEST_CONFIG).read_text())["s2"]
+    frf = open_dataset(checkout / "results/s2/s2_frf.nc")
+    assert float(frf["alpha_f"]) == cfg["s2"]["frf"]["alpha_f"]
+
+
+def test_datasets_equal_the_package_called_directly(checkout):
+    modal = open_dataset(checkout / "results/s2/s2_modal.nc")
     assert modal["damping_ratio"].attrs["units"] == "1"
     assert modal["frequency"].attrs["units"] == "1/rev"
     for key in ("Conventions", "title", "source", "history", "references", "config_hash", "git_commit"):
         assert key in modal.attrs
-    # the values are those of the package called directly
     direct = s2.modal_sweep(0.7, 0.3, 0.05, 1.0)
     np.testing.assert_allclose(modal["damping_ratio"].sel(a=0.7, zeta_a=0.3, alpha_m=0.05, alpha_f=1.0),
                                direct["damping_ratio"], rtol=1e-12)
-    table = (workdir / "results/tables/table_5-3.md").read_text()
-    assert "0.7167" in table and table.count("\n|") >= 28
-    claims = (workdir / "results/tables/claims_s2.csv").read_text().splitlines()
-    assert claims[0] == "id,thesis_value,computed_value,unit,difference,tolerance,status,note"
-    assert len(claims) == 1 + 33
-    for fig in ("2-4", "2-13", "2-14", "2-15", "2-16"):
-        for ext in ("png", "pdf"):
-            assert (workdir / f"results/figures/fig_{fig}.{ext}").stat().st_size > 5000
+    # the identified nu_zeta of Table 5-3, by the package from the thesis claims, is the one in the table
+    cases = s2.table_5_3_cases(load_thesis_claims(REPO / "data/thesis_claims.csv"))
+    nu = s2.identify_nu_zeta(cases, bounds=tuple(merged_test_config()["s2"]["table_5_3"]["identify_bounds"]))
+    table = (checkout / "results/tables/table_5-3.md").read_text()
+    assert f"{nu:.4f}" in table
+    assert table.count("\n|") == 2 + len(cases)  # header, rule and one row per thesis case
 
 
-def test_every_study_writes_its_claims(workdir):
-    import pandas as pd
+def test_every_family_draws_its_figures(checkout):
+    cfg = merged_test_config()
+    for study in ("s2", "s3", "s4", "s5", "se", "s6", "s7"):
+        for family, numbers in cfg[study]["figures"].items():
+            folder = checkout / "results/figures" / family
+            drawn = sorted(p.name for p in folder.iterdir() if not p.name.startswith("."))  # Snakemake's stamp
+            expected = sorted(f"fig_{n}.{ext}" for n in numbers for ext in cfg["figure_files"]["formats"])
+            assert drawn == expected, family
+            for name in drawn:
+                assert (folder / name).stat().st_size > 5000, name
 
+
+def test_every_study_writes_its_claims(checkout):
     thesis = pd.read_csv(REPO / "data/thesis_claims.csv")
     for study in ("S2", "S3", "S4", "S5", "SE", "S6", "S7"):
-        table = pd.read_csv(workdir / f"results/tables/claims_{study.lower()}.csv")
+        table = pd.read_csv(checkout / f"results/tables/claims_{study.lower()}.csv")
         assert set(table["id"]) == set(thesis.loc[thesis["study"] == study, "id"]), study
         assert set(table["status"]) <= {"reproduced", "differs", "not covered"}
         assert table.loc[table["status"] != "reproduced", "note"].notna().all()
-    for stem in ("s3/s3_sweep", "s4/s4_comparison", "s5/s5_table_5-5", "se/se_table_e-1"):
-        ds = open_dataset(workdir / f"results/{stem}.nc")
-        assert ds.attrs["Conventions"].startswith("CF-")
-        for name, var in {**ds.data_vars, **ds.coords}.items():
-            assert "units" in var.attrs and "long_name" in var.attrs, (stem, name)
+    card = pd.read_csv(checkout / "results/report/claims.csv")
+    assert len(card) == len(thesis)
 
 
-def test_published_bundle_is_checked_and_byte_stable(workdir):
+def test_published_bundle_is_checked_and_byte_stable(checkout):
     from rotorabs.publish import check_dataset
 
-    pub = workdir / "results/publish"
+    pub = checkout / "results/publish"
     files = sorted(pub.rglob("*.nc"))
-    assert len(files) >= 20
+    assert len(files) == len(list((checkout / "results").glob("s*/*.nc")))
     for f in files:
         check_dataset(open_dataset(f), f.name)  # CF attributes, units everywhere, no paths or user names
     for line in (pub / "MANIFEST.sha256").read_text().splitlines():
         digest, name = line.split("  ")
         assert hashlib.sha256((pub / name).read_bytes()).hexdigest() == digest
     before = {p.name: p.read_bytes() for p in pub.rglob("*") if p.is_file()}
-    assert snakemake(workdir, "--forcerun", "publish").returncode == 0
+    assert snakemake(checkout, "--forcerun", "publish").returncode == 0
     after = {p.name: p.read_bytes() for p in pub.rglob("*") if p.is_file()}
     assert before == after
-    assert "report.html" in {p.name for p in (workdir / "results/report").iterdir()}
 
 
-def test_second_run_does_nothing(workdir, tmp_path):
-    assert planned_jobs(snakemake(workdir, "-n")) == {}
+def test_second_run_does_nothing(checkout, tmp_path):
+    assert planned_jobs(snakemake(checkout, "-n")) == {}
     # the same values with the keys in another order are not a change
-    reordered = tmp_path / "reordered.yaml"
-    reordered.write_text(yaml.safe_dump(yaml.safe_load(TEST_CONFIG.read_text()), sort_keys=True))
-    assert planned_jobs(snakemake(workdir, "-n", configfile=reordered)) == {}
+    reordered = overlay(tmp_path, "reordered.yaml", yaml.safe_load((REPO / TEST_CONFIG).read_text()))
+    assert planned_jobs(snakemake(checkout, "-n", configfiles=(reordered,))) == {}
 
 
-def test_lint_is_clean(workdir):
-    result = snakemake(workdir, "--lint")
+def test_a_moved_checkout_plans_nothing(checkout, tmp_path):
+    moved = tmp_path / "elsewhere" / "rotorabs"
+    shutil.copytree(checkout, moved, symlinks=True)
+    assert planned_jobs(snakemake(moved, "-n")) == {}
+
+
+def test_editing_one_figure_family_reruns_only_that_family(checkout, tmp_path):
+    moved = tmp_path / "edited"
+    shutil.copytree(checkout, moved, symlinks=True)
+    module = moved / "rotorabs/figures/s3_ground_resonance.py"
+    module.write_text(module.read_text() + "\n# an edit to the plotting code\n")
+    assert planned_jobs(snakemake(moved, "-n")) == {"figures": 1, "report": 1, "publish": 1, "all": 1}
+    result = snakemake(moved, "-n", "--summary")
+    assert "results/figures/s3_ground_resonance" in result.stdout
+
+
+def test_list_rules_shows_every_rule_with_its_docstring(checkout):
+    result = snakemake(checkout, "--list-rules", configfiles=())
+    assert result.returncode == 0, result.stderr[-2000:]
+    lines = result.stdout.splitlines()
+    names = {line.strip() for line in lines if line and not line.startswith(" ")}
+    for rule in ("s2_modal", "s3_sweep", "s4_comparison", "s5_table_5_5", "s5_bo105_sweep", "sd_waterbed",
+                 "se_response", "s6_fluid_elastic", "s7_energy", "figures", "report", "publish", "all"):
+        assert rule in names, rule
+    described = [lines[i + 1] for i, line in enumerate(lines[:-1]) if line in names]
+    assert all(d.startswith("    ") and len(d.strip()) > 10 for d in described)
+
+
+def test_lint_is_clean(checkout):
+    result = snakemake(checkout, "--lint")
     assert result.returncode == 0
     assert "Congratulations" in result.stdout + result.stderr
 
 
-def test_bad_input_stops_before_any_job(workdir, tmp_path):
-    before = digests(workdir)
-    base = yaml.safe_load(TEST_CONFIG.read_text())
+def test_bad_input_stops_before_any_job(checkout, tmp_path):
+    before = digests(checkout)
     cases = [
-        (lambda c: c["s2"]["grid"].__setitem__("alpha_m", [-0.01, 0.05]), ["s2.grid.alpha_m[0]", "-0.01", ">= 0"]),
-        (lambda c: c["s2"]["grid"].__setitem__("a", [0.0, 0.7]), ["s2.grid.a[0]", "0.0", "> 0"]),
-        (lambda c: c["s2"]["frf"].__setitem__("a", 1.2), ["s2.frf.a", "1.2", "<= 1"]),
-        (lambda c: c["s2"]["grid"]["alpha_f"].__setitem__("start", 0.0), ["s2.grid.alpha_f.start", "0.0", "> 0"]),
-        (lambda c: c["s2"].pop("nu_zeta"), ["s2.nu_zeta' is missing", "'nu_zeta' is a required property"]),
-        (lambda c: c["s4"].__setitem__("chrd", 0.08), ["under key 's4'", "'chrd' was unexpected", "allowed keys"]),
-        (lambda c: c["s2"]["grid"].__setitem__("zeta_a", ["abc"]), ["s2.grid.zeta_a[0]", "'abc'", "number"]),
+        ({"s2": {"grid": {"alpha_m": [-0.01, 0.05]}}}, ["s2.grid.alpha_m[0]", "-0.01", ">= 0"]),
+        ({"s2": {"grid": {"a": [0.0, 0.7]}}}, ["s2.grid.a[0]", "0.0", "> 0"]),
+        ({"s2": {"frf": {"a": 1.2}}}, ["s2.frf.a", "1.2", "<= 1"]),
+        ({"s2": {"grid": {"alpha_f": {"start": 0.0}}}}, ["s2.grid.alpha_f.start", "0.0", "> 0"]),
+        ({"s4": {"chrd": 0.08}}, ["under key 's4'", "'chrd' was unexpected", "allowed keys"]),
+        ({"s2": {"grid": {"zeta_a": ["abc"]}}}, ["s2.grid.zeta_a[0]", "'abc'", "number"]),
+        ({"s5": {"response": {"bo105_trim": {"n_elemnts": 6}}}}, ["s5.response.bo105_trim", "'n_elemnts'"]),
+        ({"se": {"response": {"static_ofset": 0.02}}}, ["se.response", "'static_ofset'"]),
+        ({"s3": {"tuning_rpm": float("inf")}}, ["s3.tuning_rpm", "not a finite number"]),
+        ({"s2": {"figures": {"s2_modal": ["2-13"]}}}, ["s2.figures.s2_modal[0]", "'2-13'"]),
+        ({"figure_files": {"formats": ["gif"]}}, ["figure_files.formats[0]", "'gif'"]),
     ]
-    for mutate, expected in cases:
-        cfg = yaml.safe_load(yaml.safe_dump(base))
-        mutate(cfg)
-        path = tmp_path / "bad.yaml"
-        path.write_text(yaml.safe_dump(cfg))
-        result = snakemake(workdir, configfile=path)
+    for change, expected in cases:
+        result = snakemake(checkout, configfiles=(TEST_CONFIG, overlay(tmp_path, "bad.yaml", change)))
         text = result.stdout + result.stderr
         assert result.returncode != 0
         assert "nothing was run" in text
         for piece in expected:
             assert piece in text, (piece, text[-2000:])
-    assert digests(workdir) == before
+    assert digests(checkout) == before
 
 
-def test_changing_an_s2_value_reruns_only_what_depends_on_it(workdir, tmp_path):
-    cfg = yaml.safe_load(TEST_CONFIG.read_text())
-    cfg["s2"]["nu_zeta"] = 0.72
-    path = tmp_path / "changed.yaml"
-    path.write_text(yaml.safe_dump(cfg))
-    plan = planned_jobs(snakemake(workdir, "-n", configfile=path))
-    # that study's jobs, its figures and claims, the report and the publish bundle; nothing else
-    assert set(plan) == {"all", "s2_modal", "s2_frf", "s2_amplitude_1rev", "s2_figures", "s2_claims", "report",
-                         "publish"}
-    before = digests(workdir)
-    assert snakemake(workdir, configfile=path).returncode == 0
-    after = digests(workdir)
+def test_a_misspelt_rule_argument_fails_planning_with_rule_and_name(checkout, tmp_path):
+    edited = tmp_path / "misspelt"
+    shutil.copytree(checkout, edited, symlinks=True)
+    rules = edited / "workflow/rules/s2.smk"
+    text = rules.read_text()
+    assert "        table=S2_DATA[" in text
+    rules.write_text(text.replace("        table=S2_DATA[", "        tabel=S2_DATA[", 1))
+    result = snakemake(edited, "-n")
+    out = result.stdout + result.stderr
+    assert result.returncode != 0
+    assert "rule s2_table_5_3_files" in out and "'tabel'" in out
+
+
+def test_changing_an_s2_value_reruns_only_what_depends_on_it(checkout, tmp_path):
+    changed = overlay(tmp_path, "changed.yaml", {"s2": {"nu_zeta": 0.72}})
+    plan = planned_jobs(snakemake(checkout, "-n", configfiles=(TEST_CONFIG, changed)))
+    # the S2 datasets, the three S2 figure families, its claims, the report and the bundle; nothing else
+    assert plan == {"all": 1, "s2_modal": 1, "s2_frf": 1, "s2_amplitude_1rev": 1, "figures": 3, "s2_claims": 1,
+                    "report": 1, "publish": 1}
+    before = digests(checkout)
+    assert snakemake(checkout, configfiles=(TEST_CONFIG, changed)).returncode == 0
+    after = digests(checkout)
     unchanged = {k for k in before if before[k] == after[k]}
     assert {"results/s2/s2_table_5-3.nc", "results/tables/table_5-3.csv", "results/s3/s3_sweep.nc",
             "results/s4/s4_comparison.nc", "results/s5/s5_bo105_sweep.nc", "results/publish/s3/s3_sweep.nc",
-            "results/figures/fig_3-3.png"} <= unchanged
+            "results/figures/s3_ground_resonance/fig_3-3.png"} <= unchanged
     assert {"results/s2/s2_modal.nc", "results/publish/s2/s2_modal.nc", "results/publish/MANIFEST.sha256",
-            "results/report/claims.csv"}.isdisjoint(unchanged)
+            "results/figures/s2_modal/fig_2-4.png"}.isdisjoint(unchanged)
+
+
+def test_editing_a_rotor_file_reruns_the_studies_that_read_it(checkout, tmp_path):
+    edited = tmp_path / "rotor"
+    shutil.copytree(checkout, edited, symlinks=True)
+    rotor = edited / "rotorabs/rotors/afdd.yaml"
+    rotor.write_text(rotor.read_text() + "\n# an edit\n")
+    plan = planned_jobs(snakemake(edited, "-n"))
+    assert {"s3_sweep", "s3_baseline", "s3_sensitivity", "report"} <= set(plan)
+    assert not {"s2_modal", "s5_table_5_5", "s6_nonlinear_spring"} & set(plan)

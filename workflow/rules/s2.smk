@@ -97,6 +97,8 @@ rule s2_table_5_3_files:
         solver=S2_SOLVER,
     log:
         "results/logs/s2_table_5_3_files.log",
+    benchmark:
+        "results/benchmarks/s2_table_5_3_files.tsv"
     script:
         "../scripts/write_table.py"
 
@@ -116,6 +118,8 @@ rule s2_claims:
         solver=S2_SOLVER,
     log:
         "results/logs/s2_claims.log",
+    benchmark:
+        "results/benchmarks/s2_claims.tsv"
     script:
         "../scripts/write_table.py"
 

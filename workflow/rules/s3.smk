@@ -82,6 +82,8 @@ rule s3_stability_table:
         solver=S3_SOLVER,
     log:
         "results/logs/s3_stability_table.log",
+    benchmark:
+        "results/benchmarks/s3_stability_table.tsv"
     script:
         "../scripts/write_table.py"
 
@@ -99,6 +101,8 @@ rule s3_claims:
         solver=S3_SOLVER,
     log:
         "results/logs/s3_claims.log",
+    benchmark:
+        "results/benchmarks/s3_claims.tsv"
     script:
         "../scripts/write_table.py"
 

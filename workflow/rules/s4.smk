@@ -58,6 +58,8 @@ rule s4_sensitivity_files:
         solver=S4_SOLVER,
     log:
         "results/logs/s4_sensitivity_files.log",
+    benchmark:
+        "results/benchmarks/s4_sensitivity_files.tsv"
     script:
         "../scripts/write_table.py"
 
@@ -76,6 +78,8 @@ rule s4_claims:
         solver=S4_SOLVER,
     log:
         "results/logs/s4_claims.log",
+    benchmark:
+        "results/benchmarks/s4_claims.tsv"
     script:
         "../scripts/write_table.py"
 

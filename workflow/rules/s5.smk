@@ -131,6 +131,8 @@ rule s5_table_5_5_files:
         solver=S5_SOLVER,
     log:
         "results/logs/s5_table_5_5_files.log",
+    benchmark:
+        "results/benchmarks/s5_table_5_5_files.tsv"
     script:
         "../scripts/write_table.py"
 
@@ -151,6 +153,8 @@ rule s5_table_5_3_elastic_files:
         solver=S5_SOLVER,
     log:
         "results/logs/s5_table_5_3_elastic_files.log",
+    benchmark:
+        "results/benchmarks/s5_table_5_3_elastic_files.tsv"
     script:
         "../scripts/write_table.py"
 
@@ -170,6 +174,8 @@ rule s5_table_5_6_files:
         solver=S5_SOLVER,
     log:
         "results/logs/s5_table_5_6_files.log",
+    benchmark:
+        "results/benchmarks/s5_table_5_6_files.tsv"
     script:
         "../scripts/write_table.py"
 
@@ -189,6 +195,8 @@ rule s5_root_offset_files:
         solver=S5_SOLVER,
     log:
         "results/logs/s5_root_offset_files.log",
+    benchmark:
+        "results/benchmarks/s5_root_offset_files.tsv"
     script:
         "../scripts/write_table.py"
 

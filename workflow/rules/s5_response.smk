@@ -62,6 +62,7 @@ rule s5_hart1_trim:
     """Baseline HART I propulsive trim at mu = 0.35 (thesis Table 5-4)."""
     input:
         rotor=ROTORS["hart1"],
+        reference_rotor=ROTORS["bo105"],
     output:
         S5R_DATA["hart1_trim"],
     params:
@@ -101,6 +102,7 @@ rule s5_hart1_sweep:
     """HART I blade responses, blade and hub loads with absorbers at the baseline controls."""
     input:
         rotor=ROTORS["hart1"],
+        reference_rotor=ROTORS["bo105"],
         trim=S5R_DATA["hart1_trim"],
     output:
         S5R_DATA["hart1_sweep"],
@@ -151,6 +153,8 @@ rule s5_table_5_2_files:
         solver=S5R_SOLVER,
     log:
         "results/logs/s5_table_5_2_files.log",
+    benchmark:
+        "results/benchmarks/s5_table_5_2_files.tsv"
     script:
         "../scripts/write_table.py"
 
@@ -170,6 +174,8 @@ rule s5_table_5_4_files:
         solver=S5R_SOLVER,
     log:
         "results/logs/s5_table_5_4_files.log",
+    benchmark:
+        "results/benchmarks/s5_table_5_4_files.tsv"
     script:
         "../scripts/write_table.py"
 
@@ -188,6 +194,8 @@ rule s5_percentages_files:
         solver=S5R_SOLVER,
     log:
         "results/logs/s5_percentages_files.log",
+    benchmark:
+        "results/benchmarks/s5_percentages_files.tsv"
     script:
         "../scripts/write_table.py"
 
@@ -208,6 +216,8 @@ rule s5_claims:
         solver=solver("rotorabs.studies.s5_claims"),
     log:
         "results/logs/s5_claims.log",
+    benchmark:
+        "results/benchmarks/s5_claims.tsv"
     script:
         "../scripts/write_table.py"
 

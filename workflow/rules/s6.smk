@@ -76,6 +76,8 @@ rule s6_claims:
         solver=S6_SOLVER,
     log:
         "results/logs/s6_claims.log",
+    benchmark:
+        "results/benchmarks/s6_claims.tsv"
     script:
         "../scripts/write_table.py"
 

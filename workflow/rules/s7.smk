@@ -57,6 +57,8 @@ rule s7_claims:
         solver=S7_SOLVER,
     log:
         "results/logs/s7_claims.log",
+    benchmark:
+        "results/benchmarks/s7_claims.tsv"
     script:
         "../scripts/write_table.py"
 

@@ -52,7 +52,7 @@ rule se_response:
 rule se_comparison:
     """Stiffened elastic blade on a hinge spring vs the rigid 2-dof model (thesis Fig E-3)."""
     input:
-        rotor=ROTORS["hart1"],
+        rotor=ROTORS["bo105"],
     output:
         SE_DATA["comparison"],
     params:
@@ -83,6 +83,8 @@ rule se_table_e_1_files:
         solver=S5_SOLVER,
     log:
         "results/logs/se_table_e_1_files.log",
+    benchmark:
+        "results/benchmarks/se_table_e_1_files.tsv"
     script:
         "../scripts/write_table.py"
 
@@ -101,6 +103,8 @@ rule se_claims:
         solver=SE_SOLVER,
     log:
         "results/logs/se_claims.log",
+    benchmark:
+        "results/benchmarks/se_claims.tsv"
     script:
         "../scripts/write_table.py"
 

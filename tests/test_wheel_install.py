@@ -1,13 +1,11 @@
 """A built wheel carries the package rotors: rotorabs works from any directory after ``pip install``."""
 
-import importlib.util
+import shutil
 import subprocess
 import sys
 import textwrap
 import venv
 from pathlib import Path
-
-import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -26,23 +24,18 @@ SCRIPT = textwrap.dedent("""
 """)
 
 
-def _can_build_wheels():
-    import setuptools
-
-    return tuple(int(p) for p in setuptools.__version__.split(".")[:2]) >= (70, 1) or (
-        importlib.util.find_spec("wheel") is not None)
-
-
 def _run(*args, cwd=None):
     return subprocess.run(args, cwd=cwd, check=True, capture_output=True, text=True, timeout=300)
 
 
 def test_wheel_install_finds_the_rotor_files(tmp_path):
-    if not _can_build_wheels():
-        pytest.skip("building a wheel needs setuptools >= 70.1 or the 'wheel' package")
+    # build from a copy of the sources, so that the build leaves nothing in the repository
+    source = tmp_path / "source"
+    shutil.copytree(REPO, source, ignore=shutil.ignore_patterns(".git", "results", "build", "*.egg-info", ".snakemake",
+                                                                "__pycache__", ".pytest_cache", ".ruff_cache"))
     wheels = tmp_path / "wheels"
     _run(sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q", "-w", str(wheels),
-         str(REPO))
+         str(source))
     wheel = next(wheels.glob("rotorabs-*.whl"))
     env = tmp_path / "venv"
     venv.create(env, system_site_packages=True, with_pip=True)

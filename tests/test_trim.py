@@ -42,9 +42,9 @@ def _rigid_body_residuals(F, M, alpha_s, phi_s, ttr, mu_inf, v):
 
     Earth frame X aft, Y right, Z up; the hub frame is tilted nose down by ``alpha_s`` (about
     ``-Y``) and right side down by ``phi_s`` (about ``-X``). Gravity ``(0, 0, -W)`` and the
-    drag ``(D, 0, 0)`` (air moving aft past the aircraft) at the c.g. (origin), the hub at
-    ``(0, 0, h)``, the tail rotor thrust ``T e_Y`` at ``(x_tr, 0, z_tr)``, the tail lift along the
-    hub ``Z`` at ``(x_ht, 0, 0)`` with incidence ``-alpha_s``.
+    drag ``(D, 0, 0)`` (air moving aft past the aircraft) at the c.g. ``(x_cg, y_cg, 0)``, the hub
+    at ``(0, 0, h)``, the tail rotor thrust ``T e_Y`` at ``(x_tr, 0, z_tr)``, the tail lift along
+    the hub ``Z`` at ``(x_ht, 0, 0)`` with incidence ``-alpha_s``; moments about the c.g.
     """
     hub_in_earth = _rotation(1, -alpha_s) @ _rotation(0, -phi_s)
     to_hub = hub_in_earth.T
@@ -52,10 +52,11 @@ def _rigid_body_residuals(F, M, alpha_s, phi_s, ttr, mu_inf, v):
     drag = to_hub @ np.array([0.5 * mu_inf**2 * v.flat_plate, 0.0, 0.0])
     lift = np.array([0.0, 0.0, 0.5 * mu_inf**2 * v.htail_area * v.htail_slope * (-alpha_s)])
     thrust = np.array([0.0, ttr, 0.0])
-    forces = [(np.zeros(3), weight), (np.zeros(3), drag), (np.array([0.0, 0.0, v.hub_height]), F),
+    cg = np.array([v.x_cg, v.y_cg, 0.0])
+    forces = [(cg, weight), (cg, drag), (np.array([0.0, 0.0, v.hub_height]), F),
               (np.array([v.x_tr, 0.0, v.z_tr]), thrust), (np.array([v.x_ht, 0.0, 0.0]), lift)]
     total = sum(f for _, f in forces)
-    moment = M + sum(np.cross(r, f) for r, f in forces)
+    moment = M + sum(np.cross(r - cg, f) for r, f in forces)
     return np.concatenate([total, moment])
 
 
@@ -65,10 +66,12 @@ def test_rotation_tilts_the_shaft_forward():
     assert (_rotation(0, -0.1) @ [0, 1, 0])[2] < 0
 
 
-@pytest.mark.parametrize("thrust_unknown", [False, True])
-def test_vehicle_residuals_are_the_rigid_body_equilibrium(thrust_unknown):
-    """The six residuals equal the force and moment sums of an independent vector formulation."""
-    v = dataclasses.replace(VEHICLE, thrust_unknown=thrust_unknown)
+@pytest.mark.parametrize("thrust_unknown, x_cg, y_cg", [(False, 0.0, 0.0), (True, 0.0, 0.0), (False, 0.02, 0.01),
+                                                         (True, -0.015, 0.02)])
+def test_vehicle_residuals_are_the_rigid_body_equilibrium(thrust_unknown, x_cg, y_cg):
+    """The six residuals equal the force and moment sums of an independent vector formulation,
+    with the c.g. on the shaft and off it."""
+    v = dataclasses.replace(VEHICLE, thrust_unknown=thrust_unknown, x_cg=x_cg, y_cg=y_cg)
     rng = np.random.default_rng(3)
     for _ in range(5):
         F, M = rng.normal(0, 0.005, 3), rng.normal(0, 0.001, 3)

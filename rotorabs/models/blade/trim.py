@@ -14,9 +14,9 @@ Equilibrium (derived here; Eq. 5.36 is illegible), in the hub (shaft) frame ``X`
     X:  C_HX + C_D cos a - C_W sin a                                    = 0
     Y:  C_HY + C_Ttr + C_D sin a sin f + C_W cos a sin f                = 0
     Z:  C_HZ + C_Lht - C_D sin a cos f - C_W cos a cos f                = 0
-    L:  C_MX - h C_HY - z_tr C_Ttr + y_cg (C_HZ + ...)                   = 0   (roll, about +X)
+    L:  C_MX - h C_HY - z_tr C_Ttr - y_cg (C_HZ + C_Lht)                = 0   (roll, about +X)
     M:  C_MY + h C_HX - (x_ht - x_cg) C_Lht + x_cg C_HZ                  = 0   (pitch, about +Y)
-    N:  C_MZ + (x_tr - x_cg) C_Ttr                                        = 0   (yaw, about +Z)
+    N:  C_MZ + (x_tr - x_cg) C_Ttr - x_cg C_HY + y_cg C_HX                = 0   (yaw, about +Z)
 
 (``a = alpha_s``, ``f = phi_s``; ``C_H*``, ``C_M*`` the steady rotor hub loads on the
 fuselage). Gravity in the hub frame is ``W (-sin a, cos a sin f, -cos a cos f)``, the
@@ -140,9 +140,9 @@ def vehicle_residuals(hub_force, hub_moment, alpha_s, phi_s, theta_tr, mu_inf, v
         FX + cd * ca - v.weight * sa,
         FY + ttr + cd * sa * sf + v.weight * ca * sf,
         FZ + lht - cd * sa * cf - v.weight * ca * cf,
-        MX - h * FY - v.z_tr * ttr + v.y_cg * fz_total,
+        MX - h * FY - v.z_tr * ttr - v.y_cg * fz_total,
         MY + h * FX - (v.x_ht - v.x_cg) * lht + v.x_cg * FZ,
-        MZ + (v.x_tr - v.x_cg) * ttr,
+        MZ + (v.x_tr - v.x_cg) * ttr - v.x_cg * FY + v.y_cg * FX,
     ])
 
 

@@ -8,6 +8,12 @@ from snakemake.utils import min_version
 min_version("8.20")
 
 
+# The default study matrix (beside this file, whatever the working directory). Snakemake merges every
+# --configfile given on the command line onto it (mappings key by key, lists replaced), so an
+# overlay states only what it changes.
+configfile: f"{workflow.basedir}/config/config.yaml"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/s2.smk"
 include: "workflow/rules/s3.smk"

@@ -184,13 +184,11 @@ def test_editing_one_figure_family_reruns_only_that_family(checkout, tmp_path):
 def test_list_rules_shows_every_rule_with_its_docstring(checkout):
     result = snakemake(checkout, "--list-rules", configfiles=())
     assert result.returncode == 0, result.stderr[-2000:]
-    lines = result.stdout.splitlines()
-    names = {line.strip() for line in lines if line and not line.startswith(" ")}
+    listed = dict(re.match(r"^(\S+) \((.+)\)$", line).groups() for line in result.stdout.splitlines() if line)
     for rule in ("s2_modal", "s3_sweep", "s4_comparison", "s5_table_5_5", "s5_bo105_sweep", "sd_waterbed",
                  "se_response", "s6_fluid_elastic", "s7_energy", "figures", "report", "publish", "all"):
-        assert rule in names, rule
-    described = [lines[i + 1] for i, line in enumerate(lines[:-1]) if line in names]
-    assert all(d.startswith("    ") and len(d.strip()) > 10 for d in described)
+        assert rule in listed, rule
+    assert all(len(doc) > 20 for doc in listed.values())
 
 
 def test_lint_is_clean(checkout):
@@ -234,7 +232,7 @@ def test_a_misspelt_rule_argument_fails_planning_with_rule_and_name(checkout, tm
     result = snakemake(edited, "-n")
     out = result.stdout + result.stderr
     assert result.returncode != 0
-    assert "rule s2_table_5_3_files" in out and "'tabel'" in out
+    assert "in rule s2_table_5_3_files" in out and "'tabel'" in out
 
 
 def test_changing_an_s2_value_reruns_only_what_depends_on_it(checkout, tmp_path):
@@ -257,8 +255,9 @@ def test_changing_an_s2_value_reruns_only_what_depends_on_it(checkout, tmp_path)
 def test_editing_a_rotor_file_reruns_the_studies_that_read_it(checkout, tmp_path):
     edited = tmp_path / "rotor"
     shutil.copytree(checkout, edited, symlinks=True)
+    before = planned_jobs(snakemake(edited, "-n"))
     rotor = edited / "rotorabs/rotors/afdd.yaml"
     rotor.write_text(rotor.read_text() + "\n# an edit\n")
-    plan = planned_jobs(snakemake(edited, "-n"))
-    assert {"s3_sweep", "s3_baseline", "s3_sensitivity", "report"} <= set(plan)
-    assert not {"s2_modal", "s5_table_5_5", "s6_nonlinear_spring"} & set(plan)
+    after = planned_jobs(snakemake(edited, "-n"))
+    assert {"s3_sweep", "s3_baseline", "s3_sensitivity", "report"} <= set(after) - set(before)
+    assert not {"s2_modal", "s5_table_5_5", "s6_nonlinear_spring"} & (set(after) - set(before))

@@ -20,7 +20,7 @@ def main():
     shutil.rmtree(OUT / "tables", ignore_errors=True)
     (OUT / "figures").mkdir(parents=True)
     (OUT / "tables").mkdir()
-    for png in sorted((RESULTS / "figures").glob("*.png")):
+    for png in sorted((RESULTS / "figures").glob("*/fig_*.png")):  # one folder per figure family
         image = Image.open(png).convert("RGB")
         w, h = image.size
         image = image.resize((w * 2 // 3, h * 2 // 3), Image.LANCZOS).quantize(256, method=Image.Quantize.FASTOCTREE)

@@ -9,15 +9,10 @@ from pathlib import Path
 import jsonschema
 import yaml
 
-REPO = Path(workflow.basedir)
+REPO = Path(workflow.basedir)  # the directory of the Snakefile: the repository
 sys.path.insert(0, str(REPO))
 from rotorabs.provenance import solver_hash  # noqa: E402
 from rotorabs.signatures import check_call  # noqa: E402
-
-# Snakemake merges every --configfile given on the command line onto this file (mappings key by
-# key, lists replaced), so an overlay states only what it changes.
-configfile: str(REPO / "config" / "config.yaml")
-
 
 
 def read_yaml(path):
@@ -27,8 +22,7 @@ def read_yaml(path):
 
 CONFIG_SCHEMA = REPO / "config" / "schema" / "config.schema.yaml"
 ROTOR_SCHEMA = REPO / "config" / "schema" / "rotor.schema.yaml"
-LOGS = "results/logs"
-BENCHMARKS = "results/benchmarks"
+ENV = "../envs/rotorabs.yaml"  # the software environment of every rule (snakemake --use-conda)
 
 
 def _key(path):
@@ -120,14 +114,6 @@ def solver(*modules):
     return solver_hash(*modules)
 
 
-def log_file(rule_name):
-    return f"{LOGS}/{rule_name}.log"
-
-
-def benchmark_file(rule_name):
-    return f"{BENCHMARKS}/{rule_name}.tsv"
-
-
 # ---------------------------------------------------------------- figures
 # A figure family is the set of thesis figures one job draws: FIGURE_FAMILIES[family] = the module
 # rotorabs.figures.<module> that draws them and the datasets it reads ({key: path}); the figure
@@ -147,6 +133,12 @@ def figure_families(study, module_of, datasets_of, context):
             FIGURE_FAMILIES[family] = {"study": study, "module": f"rotorabs.figures.{module_of(family)}",
                                        "numbers": list(numbers), "inputs": datasets_of(family),
                                        "context": plain({k: v for k, v in context.items() if k != "figures"})}
+
+
+def drawing_module(family, shared=()):
+    """The module that draws ``family``: one of the ``shared`` modules whose name the family's
+    extends (the five root-load views ``s5_root_*`` are drawn by ``s5_root``), else its own name."""
+    return next((m for m in shared if family.startswith(f"{m}_")), family)
 
 
 def figure_dir(family):
@@ -196,20 +188,20 @@ def report_table(number, stem, caption, dataset):
     return table
 
 
-def check_rule_calls(rules):
+def check_rule_calls(workflow_rules):
     """Bind every rule's call (params ``function`` with ``kwargs``, plus the named inputs) against the
     function's signature, read from its source: a misspelt or missing argument stops planning with the
     rule's name and the argument."""
     problems = []
-    for rule in rules:
-        params = dict(rule.params.items())
+    for entry in workflow_rules:
+        params = dict(entry.params.items())
         if "function" not in params:
             continue
-        names = [*params.get("kwargs", {}), *(k for k, _ in rule.input.items())]
+        names = [*params.get("kwargs", {}), *(k for k, _ in entry.input.items())]
         try:
             check_call(params["function"], names)
         except TypeError as error:
-            problems.append(f"  rule {rule.name}: {error}")
+            problems.append(f"  in rule {entry.name} -- {error}")
     if problems:
-        raise ValueError("rule arguments do not match the functions they call; nothing was run:\n"
+        raise ValueError("the arguments of some rules do not match the functions they call (nothing was run)\n"
                          + "\n".join(problems))

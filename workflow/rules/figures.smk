@@ -20,5 +20,7 @@ rule figures:
         "results/logs/figures_{family}.log",
     benchmark:
         "results/benchmarks/figures_{family}.tsv"
+    conda:
+        ENV
     script:
         "../scripts/make_figures.py"

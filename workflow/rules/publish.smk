@@ -7,7 +7,7 @@ PUBLISH_TARGETS = [
     *[f"{PUBLISH_DIR}/{Path(p).parent.name}/{Path(p).name}" for p in PUBLISH_DATASETS],
     *[f"{PUBLISH_DIR}/{Path(p).name}" for p in PUBLISH_EXTRAS],
     *[f"{PUBLISH_DIR}/{n}" for n in ("README.md", "CITATION.cff", ".zenodo.json", "MANIFEST.sha256")],
-    f"{PUBLISH_DIR}/rotorabs-datasets.tar.gz",
+    f"{PUBLISH_DIR}/rotorabs-datasets.tar.gz",  # last: the archive, whose folder is the bundle's
 ]
 
 
@@ -19,11 +19,12 @@ rule publish:
     output:
         PUBLISH_TARGETS,
     params:
-        out_dir=PUBLISH_DIR,
         solver=solver("rotorabs.publish"),
     log:
         "results/logs/publish.log",
     benchmark:
         "results/benchmarks/publish.tsv"
+    conda:
+        ENV
     script:
         "../scripts/publish.py"

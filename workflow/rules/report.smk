@@ -37,5 +37,7 @@ rule report:
         "results/logs/report.log",
     benchmark:
         "results/benchmarks/report.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_report.py"

@@ -25,6 +25,8 @@ rule s2_modal:
         "results/logs/s2_modal.log",
     benchmark:
         "results/benchmarks/s2_modal.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -42,6 +44,8 @@ rule s2_frf:
         "results/logs/s2_frf.log",
     benchmark:
         "results/benchmarks/s2_frf.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -59,6 +63,8 @@ rule s2_amplitude_1rev:
         "results/logs/s2_amplitude_1rev.log",
     benchmark:
         "results/benchmarks/s2_amplitude_1rev.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -79,6 +85,8 @@ rule s2_table_5_3:
         "results/logs/s2_table_5_3.log",
     benchmark:
         "results/benchmarks/s2_table_5_3.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -99,6 +107,8 @@ rule s2_table_5_3_files:
         "results/logs/s2_table_5_3_files.log",
     benchmark:
         "results/benchmarks/s2_table_5_3_files.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 
@@ -120,6 +130,8 @@ rule s2_claims:
         "results/logs/s2_claims.log",
     benchmark:
         "results/benchmarks/s2_claims.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 

@@ -26,6 +26,8 @@ rule s3_sweep:
         "results/logs/s3_sweep.log",
     benchmark:
         "results/benchmarks/s3_sweep.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -45,6 +47,8 @@ rule s3_baseline:
         "results/logs/s3_baseline.log",
     benchmark:
         "results/benchmarks/s3_baseline.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -64,6 +68,8 @@ rule s3_sensitivity:
         "results/logs/s3_sensitivity.log",
     benchmark:
         "results/benchmarks/s3_sensitivity.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -84,6 +90,8 @@ rule s3_stability_table:
         "results/logs/s3_stability_table.log",
     benchmark:
         "results/benchmarks/s3_stability_table.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 
@@ -103,6 +111,8 @@ rule s3_claims:
         "results/logs/s3_claims.log",
     benchmark:
         "results/benchmarks/s3_claims.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 

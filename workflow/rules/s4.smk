@@ -23,6 +23,8 @@ rule s4_comparison:
         "results/logs/s4_comparison.log",
     benchmark:
         "results/benchmarks/s4_comparison.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -40,6 +42,8 @@ rule s4_sensitivity:
         "results/logs/s4_sensitivity.log",
     benchmark:
         "results/benchmarks/s4_sensitivity.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -60,6 +64,8 @@ rule s4_sensitivity_files:
         "results/logs/s4_sensitivity_files.log",
     benchmark:
         "results/benchmarks/s4_sensitivity_files.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 
@@ -80,6 +86,8 @@ rule s4_claims:
         "results/logs/s4_claims.log",
     benchmark:
         "results/benchmarks/s4_claims.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 

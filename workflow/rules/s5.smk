@@ -33,6 +33,8 @@ rule s5_table_5_5:
         "results/logs/s5_table_5_5.log",
     benchmark:
         "results/benchmarks/s5_table_5_5.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -52,6 +54,8 @@ rule s5_table_5_3_elastic:
         "results/logs/s5_table_5_3_elastic.log",
     benchmark:
         "results/benchmarks/s5_table_5_3_elastic.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -71,6 +75,8 @@ rule s5_table_5_6:
         "results/logs/s5_table_5_6.log",
     benchmark:
         "results/benchmarks/s5_table_5_6.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -91,6 +97,8 @@ rule s5_fig_5_5:
         "results/logs/s5_fig_5_5.log",
     benchmark:
         "results/benchmarks/s5_fig_5_5.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -112,6 +120,8 @@ rule s5_root_offset:
         "results/logs/s5_root_offset.log",
     benchmark:
         "results/benchmarks/s5_root_offset.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -133,6 +143,8 @@ rule s5_table_5_5_files:
         "results/logs/s5_table_5_5_files.log",
     benchmark:
         "results/benchmarks/s5_table_5_5_files.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 
@@ -155,6 +167,8 @@ rule s5_table_5_3_elastic_files:
         "results/logs/s5_table_5_3_elastic_files.log",
     benchmark:
         "results/benchmarks/s5_table_5_3_elastic_files.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 
@@ -176,6 +190,8 @@ rule s5_table_5_6_files:
         "results/logs/s5_table_5_6_files.log",
     benchmark:
         "results/benchmarks/s5_table_5_6_files.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 
@@ -197,6 +213,8 @@ rule s5_root_offset_files:
         "results/logs/s5_root_offset_files.log",
     benchmark:
         "results/benchmarks/s5_root_offset_files.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 

@@ -12,23 +12,9 @@ S5R_DATA = {
 S5R_SWEEPS = {k: S5R_DATA[k] for k in ("bo105_sweep", "hart1_sweep")}
 
 
-def s5_figure_module(family):
-    """Drawing module of an S5/SD family: the views of one kind share it (s5_root_drag_shear -> s5_root)."""
-    for module in ("s5_root", "s5_spanwise", "s5_hub"):
-        if family.startswith(module + "_"):
-            return module
-    return family
-
-
-def s5_figure_data(family):
-    if family == "s5_modes":
-        return {"fig_5_5": S5_DATA["fig_5-5"]}
-    if family == "sd_frf":
-        return {"waterbed": S5R_DATA["waterbed"]}
-    return S5R_SWEEPS
-
-
-figure_families("s5", s5_figure_module, s5_figure_data, {"fig_5_5": S5["fig_5_5"], "response": S5R})
+S5_FIGURE_DATA = {"s5_modes": {"fig_5_5": S5_DATA["fig_5-5"]}, "sd_frf": {"waterbed": S5R_DATA["waterbed"]}}
+figure_families("s5", lambda family: drawing_module(family, ("s5_root", "s5_spanwise", "s5_hub")),
+                lambda family: S5_FIGURE_DATA.get(family, S5R_SWEEPS), {"fig_5_5": S5["fig_5_5"], "response": S5R})
 S5R_TABLES = {
     "5-2": report_table("5-2", "table_5-2", "Table 5-2: baseline BO-105-type trim at mu = 0.35",
                         S5R_DATA["bo105_trim"]),
@@ -54,6 +40,8 @@ rule s5_bo105_trim:
         "results/logs/s5_bo105_trim.log",
     benchmark:
         "results/benchmarks/s5_bo105_trim.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -74,6 +62,8 @@ rule s5_hart1_trim:
         "results/logs/s5_hart1_trim.log",
     benchmark:
         "results/benchmarks/s5_hart1_trim.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -94,6 +84,8 @@ rule s5_bo105_sweep:
         "results/logs/s5_bo105_sweep.log",
     benchmark:
         "results/benchmarks/s5_bo105_sweep.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -115,6 +107,8 @@ rule s5_hart1_sweep:
         "results/logs/s5_hart1_sweep.log",
     benchmark:
         "results/benchmarks/s5_hart1_sweep.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -134,6 +128,8 @@ rule sd_waterbed:
         "results/logs/sd_waterbed.log",
     benchmark:
         "results/benchmarks/sd_waterbed.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -155,6 +151,8 @@ rule s5_table_5_2_files:
         "results/logs/s5_table_5_2_files.log",
     benchmark:
         "results/benchmarks/s5_table_5_2_files.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 
@@ -176,6 +174,8 @@ rule s5_table_5_4_files:
         "results/logs/s5_table_5_4_files.log",
     benchmark:
         "results/benchmarks/s5_table_5_4_files.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 
@@ -196,6 +196,8 @@ rule s5_percentages_files:
         "results/logs/s5_percentages_files.log",
     benchmark:
         "results/benchmarks/s5_percentages_files.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 
@@ -218,6 +220,8 @@ rule s5_claims:
         "results/logs/s5_claims.log",
     benchmark:
         "results/benchmarks/s5_claims.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 

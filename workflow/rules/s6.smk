@@ -20,6 +20,8 @@ rule s6_fluid_elastic:
         "results/logs/s6_fluid_elastic.log",
     benchmark:
         "results/benchmarks/s6_fluid_elastic.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -39,6 +41,8 @@ rule s6_nonlinear_spring:
         "results/logs/s6_nonlinear_spring.log",
     benchmark:
         "results/benchmarks/s6_nonlinear_spring.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -58,6 +62,8 @@ rule s6_euler_spring:
         "results/logs/s6_euler_spring.log",
     benchmark:
         "results/benchmarks/s6_euler_spring.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -78,6 +84,8 @@ rule s6_claims:
         "results/logs/s6_claims.log",
     benchmark:
         "results/benchmarks/s6_claims.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 

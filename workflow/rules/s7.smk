@@ -21,6 +21,8 @@ rule s7_energy:
         "results/logs/s7_energy.log",
     benchmark:
         "results/benchmarks/s7_energy.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -40,6 +42,8 @@ rule s7_power_map:
         "results/logs/s7_power_map.log",
     benchmark:
         "results/benchmarks/s7_power_map.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -59,6 +63,8 @@ rule s7_claims:
         "results/logs/s7_claims.log",
     benchmark:
         "results/benchmarks/s7_claims.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 

@@ -25,6 +25,8 @@ rule se_table_e_1:
         "results/logs/se_table_e_1.log",
     benchmark:
         "results/benchmarks/se_table_e_1.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -45,6 +47,8 @@ rule se_response:
         "results/logs/se_response.log",
     benchmark:
         "results/benchmarks/se_response.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -64,6 +68,8 @@ rule se_comparison:
         "results/logs/se_comparison.log",
     benchmark:
         "results/benchmarks/se_comparison.tsv"
+    conda:
+        ENV
     script:
         "../scripts/compute_dataset.py"
 
@@ -85,6 +91,8 @@ rule se_table_e_1_files:
         "results/logs/se_table_e_1_files.log",
     benchmark:
         "results/benchmarks/se_table_e_1_files.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 
@@ -105,6 +113,8 @@ rule se_claims:
         "results/logs/se_claims.log",
     benchmark:
         "results/benchmarks/se_claims.tsv"
+    conda:
+        ENV
     script:
         "../scripts/write_table.py"
 

@@ -1,7 +1,9 @@
 """Snakemake job: assemble results/publish/ (datasets, data dictionary, manifest, citation, archive)."""
 
+from pathlib import Path
+
 from rotorabs.jobs import publish, start_log
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 start_log(sm.log[0])
-publish(list(sm.input.datasets), list(sm.input.extras), sm.params.out_dir)
+publish(list(sm.input.datasets), list(sm.input.extras), Path(sm.output[-1]).parent)  # the archive's folder

@@ -10,7 +10,7 @@ rotors:             # rotor data files (every value with its source); point one 
   bo105: rotorabs/rotors/bo105.yaml   # BO-105-type hingeless rotor, thesis Tables C-2, C-3 (S5, S6, S7)
   hart1: rotorabs/rotors/hart1.yaml   # HART I rotor, thesis Tables C-4...C-7 (S5, SE)
 
-figure_files:       # how figures are written: formats (png, pdf, svg) and PNG resolution
+figure_files:       # how figures are written: formats (png, pdf) and PNG resolution (dots per inch)
   formats: [png, pdf]
   dpi: 150
 

@@ -159,7 +159,8 @@ def test_published_bundle_is_checked_and_byte_stable(checkout):
 
 
 def test_second_run_does_nothing(checkout, tmp_path):
-    assert planned_jobs(snakemake(checkout, "-n")) == {}
+    result = snakemake(checkout, "-n")
+    assert planned_jobs(result) == {}, [line for line in result.stdout.splitlines() if "reason" in line]
     # the same values with the keys in another order are not a change
     reordered = overlay(tmp_path, "reordered.yaml", yaml.safe_load((REPO / TEST_CONFIG).read_text()))
     assert planned_jobs(snakemake(checkout, "-n", configfiles=(reordered,))) == {}

@@ -121,7 +121,7 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {enum: [png, pdf, svg]}
+        items: {enum: [png, pdf]}
       dpi: {type: integer, minimum: 30, maximum: 1200}
   s2:
     type: object

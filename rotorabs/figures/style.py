@@ -34,14 +34,35 @@ plt.rcParams.update(
 A_ZETA_CASES = [(a, z) for z in (0.3, 0.5, 0.7) for a in (0.3, 0.5, 0.7)]
 """``(a, zeta_a)`` of the thesis' nine-case figure series (Chapters 2, 4, 5): ``zeta_a`` outer, ``a`` inner."""
 
-PNG_COMPRESS_LEVEL = 1
-"""zlib level of the PNGs: level 1 is ~10 % larger than the default 6 and saves ~15 % of the PNG time."""
+PNG_COLOURS = 256
+"""Palette size of the PNGs. The figures are line and bar plots in a few dozen colours plus their
+antialiasing shades: a 256-colour palette keeps them (largest channel error measured in
+docs/figures.md) and writes one byte per pixel instead of four, so the PNG is about 4 x smaller
+and faster to compress than the RGBA image."""
 
-# per format: savefig keywords; metadata that would change every run (dates, versions) is dropped
-_SAVE = {
-    "png": {"metadata": {"Software": None}, "pil_kwargs": {"compress_level": PNG_COMPRESS_LEVEL}},
-    "pdf": {"metadata": {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None}},
-}
+
+def _write_png(fig, path, dpi):
+    """The Agg rendering of ``fig`` at ``dpi`` as a palette PNG (no metadata: byte-deterministic)."""
+    from PIL import Image
+
+    original = fig.get_dpi()
+    fig.set_dpi(dpi)
+    try:
+        fig.canvas.draw()
+        rgba = np.asarray(fig.canvas.buffer_rgba())
+    finally:
+        fig.set_dpi(original)
+    image = Image.fromarray(rgba).convert("RGB").quantize(PNG_COLOURS, method=Image.Quantize.FASTOCTREE)
+    image.save(path, format="PNG")
+
+
+def _write_pdf(fig, path, dpi):
+    """Vector PDF (Type-3 fonts, rcParams above) without the dates and producer that change every run."""
+    fig.savefig(path, format="pdf", dpi=dpi,
+                metadata={"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None})
+
+
+_SAVE = {"png": _write_png, "pdf": _write_pdf}
 
 
 def save_figure(fig, stem, formats=("png", "pdf"), dpi=150) -> list[Path]:
@@ -63,7 +84,7 @@ def save_figure(fig, stem, formats=("png", "pdf"), dpi=150) -> list[Path]:
         for fmt in formats:
             path = stem.parent / f"{stem.name}.{fmt}"
             with atomic_path(path) as tmp:
-                fig.savefig(tmp, format=fmt, dpi=dpi, **_SAVE[fmt])
+                _SAVE[fmt](fig, tmp, dpi)
             paths.append(path)
     finally:
         plt.close(fig)

@@ -128,7 +128,7 @@ def figure_families(study, module_of, datasets_of, context):
     """Register the figure families of ``study`` (config[study]["figures"]): ``module_of(family)`` is
     the drawing module's name, ``datasets_of(family)`` its datasets, ``context`` the parameters shown
     beside the figures in the report. Families with no figures selected are skipped."""
-    for family, numbers in config[study]["figures"].items():
+    for family, numbers in sorted(config[study]["figures"].items()):  # key order is not a change
         if numbers:
             FIGURE_FAMILIES[family] = {"study": study, "module": f"rotorabs.figures.{module_of(family)}",
                                        "numbers": list(numbers), "inputs": datasets_of(family),

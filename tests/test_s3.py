@@ -1,5 +1,6 @@
 """Study S3 layer: datasets, stability table, sensitivity and claims of the ground-resonance sweeps."""
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -47,6 +48,21 @@ def test_user_rotor_file_is_read(tmp_path):
     np.testing.assert_allclose(float(stiff["decay_rate"].min()),
                                nominal["min_decay_rate"].sel(factor=1.1, parameter="lag_frequency_nonrotating"),
                                rtol=1e-12)
+
+
+def test_uniform_blade_flap_inertia_is_the_rotor_notes_value(baseline, tmp_path):
+    """Table C-1's blade mass as a uniform blade from e to R: the rotor file's notes quote 36.7 g m^2 (by hand)."""
+    note = next(n for n in rotors.load("afdd").notes if "uniform 209 g blade" in n)
+    quoted = float(re.search(r"= ([\d.]+) g m\^2", note.split("M_b (R - e)^2 / 3")[1]).group(1))
+    assert baseline["uniform_blade_flap_inertia"].attrs["units"] == "kg m2"
+    np.testing.assert_allclose(float(baseline["uniform_blade_flap_inertia"]), quoted / 1000, rtol=2e-3)
+    raw = yaml.safe_load(rotors.path("afdd").read_text())
+    raw["parameters"]["blade_mass"]["value"] = 0.3
+    raw["parameters"]["hinge_offset"]["value"] = 0.011
+    user = tmp_path / "heavy.yaml"
+    user.write_text(yaml.safe_dump(raw))
+    np.testing.assert_allclose(float(s3.rpm_sweep(RPM[:3], rotor=user)["uniform_blade_flap_inertia"]),
+                               0.3 * 0.8**2 / 3, rtol=1e-12)
 
 
 def test_dataset_layout_and_masking(sweep, baseline):

@@ -76,6 +76,13 @@ def rotor_values(rotor):
     return {k: (v["value"] if isinstance(v, dict) else v) for k, v in params.items()}
 
 
+def uniform_blade_flap_inertia(rotor):
+    """Flap inertia about the hinge (kg m^2) a uniform blade of the rotor file's mass ``M_b`` (kg) from
+    the hinge ``e`` to the tip ``R`` (m) would have: ``M_b (R - e)^2 / 3`` (``rotor`` as in :func:`rotor_values`)."""
+    r = rotor_values(rotor)
+    return r["blade_mass"] * (r["radius"] - r["hinge_offset"]) ** 2 / 3
+
+
 def rotor_parameters(rotor, rpm, *, s_beta_star=None, blade_mass=None):
     """Nondimensional rotor and body parameters at the rotor speeds ``rpm`` (RPM array).
 

@@ -42,11 +42,16 @@ def rpm_sweep(rpm, a=0.0, zeta_a=0.0, alpha_m=0.0, tuning_rpm=750.0, label_rpm=5
     rotor without absorber. ``rotor``: a package rotor name, a rotor file path,
     a rotor file mapping or a :class:`rotorabs.rotors.Rotor` (SI units, Table C-1
     layout), or the ``{name: value}`` dict of its parameters.
+
+    Besides the modal variables, the scalar ``uniform_blade_flap_inertia`` (kg m^2): the flap inertia
+    a uniform blade of the rotor's blade mass from the hinge to the tip would have (Table C-1's
+    ``M_b`` and ``I_beta`` cannot both hold for one, see the rotor file's notes).
     """
     grid = parameter_grid(a=a, zeta_a=zeta_a, alpha_m=alpha_m)
     v = grid.values
     rpm = np.asarray(rpm, dtype=float)
-    res = model.sweep(_values(rotor), rpm, v["a"], v["zeta_a"], v["alpha_m"], tuning_rpm=tuning_rpm,
+    values = _values(rotor)
+    res = model.sweep(values, rpm, v["a"], v["zeta_a"], v["alpha_m"], tuning_rpm=tuning_rpm,
                       label_rpm=label_rpm, s_beta_star=s_beta_star)
     dims = grid.dims + ("rpm",)
     mdims = dims + ("mode",)
@@ -72,6 +77,9 @@ def rpm_sweep(rpm, a=0.0, zeta_a=0.0, alpha_m=0.0, tuning_rpm=750.0, label_rpm=5
         "nu_zeta": variable(res.nu_zeta, ("rpm",), "1/rev", "rotating lag frequency"),
         "divergence_rpm": variable(res.divergence_rpm, (), "min-1",
                                    "rotor speed of the tuned absorber's static divergence"),
+        "uniform_blade_flap_inertia": variable(model.uniform_blade_flap_inertia(values), (), "kg m2",
+                                               "flap inertia of a uniform blade of the rotor's blade mass from "
+                                               "the hinge to the tip, M_b (R - e)^2 / 3"),
     }
     coords = {**grid.coords, "rpm": coordinate("rpm", rpm),
               "mode": labelled_coordinate("mode", model.MODES, "mode label (tracked along rpm)"),

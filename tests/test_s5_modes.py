@@ -64,6 +64,18 @@ def test_table_5_5_frame(t55):
     np.testing.assert_allclose(out["computed_hz"] / out["computed_per_rev"], 109.0 / (2 * np.pi), rtol=2e-3)
 
 
+def test_blade_mass_integral_is_the_trapezoid_of_table_c_5(t55):
+    """The rows of the rotor file's Table C-5 integrated by the trapezoid rule here (exact: m is piecewise linear)."""
+    raw = yaml.safe_load(rotors.path("hart1").read_text())
+    table = raw["tables"]["structural_1"]
+    rows = np.array(table["rows"])
+    r, m = (rows[:, table["columns"].index(c)] for c in ("r_over_R", "mass_kg_per_m"))
+    assert r[0] == 0.0 and r[-1] == 1.0  # from the hub to the tip
+    expected = np.trapezoid(m, r) * raw["parameters"]["radius"]["value"]
+    assert t55["blade_mass_integral"].attrs["units"] == "kg"
+    np.testing.assert_allclose(float(t55["blade_mass_integral"]), expected, rtol=1e-12)
+
+
 def test_table_5_3_elastic_frame(t53, rigid):
     out = s5.table_5_3_elastic_frame(t53, rigid, CLAIMS)
     assert len(out) == 27

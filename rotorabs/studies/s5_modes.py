@@ -54,6 +54,9 @@ __all__ = [
 STATIC_OFFSET = 0.025
 """Absorber static offset x_s / R under the centrifugal load (thesis Section 5.5.1)."""
 
+_MASS_UNITS = {"m": "kg", "ft": "slug"}
+"""Mass unit of a rotor file by its length unit (SI or British gravitational)."""
+
 REFERENCES = ("Bir, Chopra et al., UMARC Theory Manual, UM-AERO 92-02, University of "
               "Maryland, 1992 (elastic flap-lag beam)")
 
@@ -86,8 +89,11 @@ def table_5_5(n_elements=20, collective_deg=None, rotor="hart1"):
     """HART I baseline frequencies of the first three lag and flap modes (thesis Table 5-5).
 
     Returns a Dataset with coordinate ``mode`` (lag1, flap1, flap2, lag2, flap3, lag3) and
-    ``frequency_hz``, ``frequency_per_rev``.
+    ``frequency_hz``, ``frequency_per_rev``, and the scalar ``blade_mass_integral``: the integral of
+    the blade's mass per length (Table C-5 for HART I) from its first station (the hub for HART I)
+    to the tip, in kg (slug for a rotor file in feet), to set against the rotor file's ``blade_mass``.
     """
+    rotor = rotors.load(rotor)
     data, coll = _blade(rotor, collective_deg)
     _, md = _baseline(data.section, coll, data.precone, n_elements)
     lag = md.take("lag", 3)[0]
@@ -96,7 +102,11 @@ def table_5_5(n_elements=20, collective_deg=None, rotor="hart1"):
     per_rev = np.array([lag[0], flap[0], flap[1], lag[1], flap[2], lag[2]])
     ds = xr.Dataset(
         {"frequency_per_rev": variable(per_rev, ("mode",), "1", "modal frequency per rotor revolution (/rev)"),
-         "frequency_hz": variable(per_rev * data.hz_per_rev, ("mode",), "Hz", "modal frequency")},
+         "frequency_hz": variable(per_rev * data.hz_per_rev, ("mode",), "Hz", "modal frequency"),
+         "blade_mass_integral": variable(data.m0 * data.radius * data.section.mass_moment(0), (),
+                                         _MASS_UNITS[rotor.parameters["radius"].units],
+                                         "integral of the blade mass per length from the first structural "
+                                         "station to the tip")},
         coords={"mode": variable(names, ("mode",), "1", "mode name")},
     )
     return finalize(ds, title="HART I baseline blade frequencies (thesis Table 5-5)", study="s5",

@@ -106,6 +106,19 @@ def test_static_equilibrium_closed_form(nonlinear):
     assert abs(float(got.sel(case="constant_tuned")) - 9.9) <= 0.05
 
 
+def test_constant_spring_static_displacement_over_the_stations(nonlinear):
+    """Section 5.8.1.2's three stations: x = a R / nu_zeta^2 at alpha_f = 1 (by hand, Table C-2 radius); at the
+    simulated station the dimensional system's static balance gives the same."""
+    got = nonlinear["constant_spring_static_displacement"]
+    assert got.dims == ("station",) and got.attrs["units"] == "ft"
+    np.testing.assert_array_equal(got["station"], [0.3, 0.5, 0.7])
+    np.testing.assert_allclose(got, np.array([0.3, 0.5, 0.7]) * RADIUS / NU_ZETA**2, rtol=1e-12)
+    assert float(got.sel(station=A_ABS)) == pytest.approx(float(nonlinear["static_displacement"]
+                                                                .sel(case="constant_tuned")), rel=1e-12)
+    other = s6.nonlinear_spring(t_end=1.0, t_impulse=0.5, n_out=11, stations=(0.4,), nu_zeta=0.5)
+    np.testing.assert_allclose(other["constant_spring_static_displacement"], [0.4 * RADIUS / 0.25], rtol=1e-12)
+
+
 def test_simulation_settles_at_the_static_equilibrium(nonlinear):
     """Before the impulse the simulated start-up from rest sits at the closed-form equilibrium."""
     static, settled = nonlinear["static_displacement"], nonlinear["settled_displacement"]

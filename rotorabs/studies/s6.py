@@ -134,7 +134,8 @@ NONLINEAR_CASES = ("piecewise", "piecewise_inboard_kink", "constant_tuned")
 
 def nonlinear_spring(rotor="bo105", a=0.3, alpha_m=0.05, zeta_a=0.3, nu_zeta=0.7, x_static=STATIC_LIMIT,
                      t_end=10.0, t_impulse=5.0, impulse_lag_deg=1.0, kink_fraction=0.9, n_cycles=3,
-                     n_out=4001, force_range=(0.0, 2.0), n_force=401, mean_window=1.0) -> xr.Dataset:
+                     n_out=4001, force_range=(0.0, 2.0), n_force=401, mean_window=1.0,
+                     stations=(0.3, 0.5, 0.7)) -> xr.Dataset:
     """Section 6.2.1: the piecewise spring on the 2-dof blade (Eq. 6.3), time simulation from rest.
 
     Parameters (plain): ``rotor`` (uniform blade: mass per length, radius,
@@ -148,7 +149,8 @@ def nonlinear_spring(rotor="bo105", a=0.3, alpha_m=0.05, zeta_a=0.3, nu_zeta=0.7
     validation case; ``n_cycles`` peaks for the log decrement;
     ``force_range`` (ft) and ``n_force`` for the force-displacement curve;
     ``mean_window`` (s) the stretch before the impulse averaged for
-    ``settled_displacement``.
+    ``settled_displacement``; ``stations`` (a / R) where the constant tuned
+    spring's static deflection is given (Section 5.8.1.2 quotes a = 0.3, 0.5, 0.7).
 
     Cases (dimension ``case``): ``piecewise`` (Eqs. 6.4, 6.5 as printed; the
     static equilibrium is the kink itself), ``piecewise_inboard_kink`` (kink
@@ -161,6 +163,9 @@ def nonlinear_spring(rotor="bo105", a=0.3, alpha_m=0.05, zeta_a=0.3, nu_zeta=0.7
     the closed-form equilibrium of the spring under the centrifugal load) and
     ``settled_displacement`` (ft, mean of the simulated absorber displacement
     over ``mean_window`` before the impulse) per case;
+    ``constant_spring_static_displacement`` (ft, over ``station``: the static
+    balance of the constant spring tuned to ``alpha_f = 1``,
+    :func:`rotorabs.models.rigid_blade_radial.static_offset` times R);
     ``eigen_damping`` (1, lag and absorber modes of the linear system about
     the equilibrium on the tuned branch, the same for every case);
     ``spring_force`` and ``centrifugal_force`` (lbf) over ``displacement`` (ft).
@@ -195,6 +200,10 @@ def nonlinear_spring(rotor="bo105", a=0.3, alpha_m=0.05, zeta_a=0.3, nu_zeta=0.7
                                           "after the impulse"),
         "static_displacement": variable(np.array(static), ("case",), "ft",
                                         "absorber static displacement under the centrifugal load"),
+        "constant_spring_static_displacement": variable(
+            rigid_blade_radial.static_offset(stations, 1.0, nu_zeta) * R, ("station",), "ft",
+            "absorber static displacement under the centrifugal load with the constant spring tuned to "
+            "alpha_f = 1"),
         "settled_displacement": variable(np.array(settled), ("case",), "ft",
                                          f"mean simulated absorber displacement over {mean_window:g} s before "
                                          "the impulse"),
@@ -217,6 +226,8 @@ def nonlinear_spring(rotor="bo105", a=0.3, alpha_m=0.05, zeta_a=0.3, nu_zeta=0.7
         "case": labelled_coordinate("case", NONLINEAR_CASES, "absorber spring"),
         "time": xr.Variable(("time",), t, attrs={"units": "s", "long_name": "time"}),
         "mode": labelled_coordinate("mode", MODES, "mode label by energy participation"),
+        "station": xr.Variable(("station",), np.asarray(stations, dtype=float),
+                               attrs={"units": "1", "long_name": "absorber station a / R"}),
         "displacement": xr.Variable(("displacement",), disp, attrs={"units": "ft",
                                                                       "long_name": "absorber displacement"}),
         **scalar_coordinates(dict(a=a, alpha_m=alpha_m, zeta_a=zeta_a, nu_zeta=nu_zeta),

@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from rotorabs.claims import load_thesis_claims
+from rotorabs.claims import default_tolerance, load_thesis_claims
 from rotorabs.studies import s2
 
 CLAIMS = load_thesis_claims(Path(__file__).parents[1] / "data" / "thesis_claims.csv")
@@ -72,10 +72,23 @@ def test_frf_without_absorber_is_the_bare_lag_mode():
     assert float(with_absorber.sel(frequency=0.5)) < float(bare.sel(frequency=0.5)) * 2
 
 
-def test_identified_nu_zeta_is_a_plausible_soft_inplane_lag_frequency(table):
+def test_identified_nu_zeta_minimises_the_misfit_and_reproduces_the_rigid_column(table):
+    """The identified nu_zeta is the least-squares fit to the thesis rigid column (Table 5-3): moving it
+    either way by 1e-3 (1000 times the optimiser's xatol) raises the sum of squared differences, and
+    at it every one of the 27 cases is within the claims table's default tolerance (5 % or half a
+    unit of the last printed digit) of the thesis."""
     nu = dict(zip(table["nu_zeta_role"].values, table["nu_zeta"].values))
-    assert 0.70 < nu["justified"] < 0.73
-    assert nu["thesis_chapter_2"] == 0.7
+    assert nu["thesis_chapter_2"] == 0.7  # thesis Chapter 2: nu_zeta = 0.7 /rev
+    nu_j = float(nu["justified"])
+    cases = s2.table_5_3_cases(CLAIMS)
+    probe = s2.table_5_3(cases, {"below": nu_j - 1e-3, "justified": nu_j, "above": nu_j + 1e-3})
+    misfit = (probe["difference"] ** 2).sum("case").values
+    assert misfit[1] < misfit[0] and misfit[1] < misfit[2]
+    thesis = CLAIMS.set_index("id").loc[table["case"].values, "thesis_value"]
+    tol = np.array([default_tolerance(v) for v in thesis])
+    np.testing.assert_allclose(table["thesis"].values, thesis.astype(float).values)
+    diff = table["difference"].sel(nu_zeta=nu_j).values
+    assert np.all(np.abs(diff) <= tol), diff / tol
 
 
 def test_table_5_3_rigid_column(table):

@@ -20,7 +20,6 @@ import importlib
 import re
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 import xarray as xr
 
@@ -117,11 +116,11 @@ def inconsistencies(rotors: dict, datasets: dict, tables: list[dict], thesis_cla
     bo105, afdd, hart1 = (rotors[name] for name in ROTORS)
     radius = bo105.parameters["radius"]
     spring = datasets["s6_nonlinear_spring"]
-    static = spring["static_displacement"].sel(case="constant_tuned")
+    static = spring["constant_spring_static_displacement"]
     if static.attrs["units"] != radius.units:
         raise ValueError(f"static displacement in {static.attrs['units']}, rotor radius in {radius.units}")
     positions = []
-    for a, x in zip(np.atleast_1d(static["a"].values), np.atleast_1d(static.values)):
+    for a, x in zip(static["station"].values, static.values):
         tip = "past the tip" if (a * radius.value + x) > radius.value else "on the blade"
         positions.append(f"{x:.1f} {radius.units} at a = {a:g} ({tip})")
     prefix = "S5.constant_spring_static."

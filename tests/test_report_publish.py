@@ -45,12 +45,13 @@ def report_inputs(tmp_path, radius=20.0, rcas_e1="10.27"):
     loaded = {n: rotors.load(n) for n in report.ROTORS}
     loaded["bo105"] = with_radius(loaded["bo105"], radius)
     spring = xr.Dataset(
-        {"static_displacement": variable([[0.1, 0.2], [2.0, 11.0]], ("case", "a"), "ft", "static displacement")},
-        coords={"case": ["piecewise", "constant_tuned"], "a": variable([0.3, 0.7], ("a",), "1", "station"),
-                "nu_zeta": variable(0.7, (), "1", "lag frequency")})
+        {"constant_spring_static_displacement": variable([2.0, 11.0], ("station",), "ft", "static displacement"),
+         "static_displacement": variable([0.1, 3.0], ("case",), "ft", "static displacement at a")},
+        coords={"case": ["piecewise", "constant_tuned"], "station": variable([0.3, 0.7], ("station",), "1", "a/R"),
+                "a": variable(0.3, (), "1", "station"), "nu_zeta": variable(0.7, (), "1", "lag frequency")})
     datasets = {"s6_nonlinear_spring": spring,
                 "s3_baseline": xr.Dataset({"uniform_blade_flap_inertia": variable(0.0367, (), "kg m2", "I")}),
-                "s5_table_5-5": xr.Dataset()}
+                "s5_table_5-5": xr.Dataset({"blade_mass_integral": variable(2.4426, (), "kg", "mass")})}
     tables = []
     for number, rcas in (("5-5", "10.2"), ("E-1", rcas_e1)):
         csv = tmp_path / f"table_{number}.csv"
@@ -78,6 +79,7 @@ def test_inconsistencies_take_every_number_from_the_inputs(tmp_path):
     static = rows["Section 5.8.1.2 vs Chapter 6"]["evidence"]
     assert "R = 20 ft" in static  # the rotor given, not Table C-2's 16.2 ft
     assert "2.0 ft at a = 0.3 (on the blade)" in static and "11.0 ft at a = 0.7 (past the tip)" in static
+    assert "3.0 ft" not in static  # the stations' variable, not the simulated case's static_displacement
     assert "nu_zeta = 0.7" in static
     chapter_6 = THESIS.set_index("id").loc["S6.constant_spring.static"]
     assert f"Chapter 6 quotes {chapter_6['thesis_value']} {chapter_6['unit']}" in static
@@ -87,7 +89,8 @@ def test_inconsistencies_take_every_number_from_the_inputs(tmp_path):
     c1 = rows["Table C-1"]
     assert f"{afdd.value('blade_mass'):g} kg" in c1["statement"] and f"{afdd.value('lock_number'):g}" in c1["statement"]
     assert "0.0367 kg m2" in c1["evidence"]
-    assert "S5" in rows["Tables C-4, C-5"]["evidence"] and "blade_mass_integral" in rows["Tables C-4, C-5"]["evidence"]
+    assert f"{loaded['hart1'].value('blade_mass'):g} kg" in rows["Tables C-4, C-5"]["statement"]
+    assert rows["Tables C-4, C-5"]["evidence"].endswith(" from r = 0 to R is 2.443 kg")
     assert rows["Tables 5-5, E-1"]["evidence"] == "10.2 Hz in Table 5-5, 10.27 Hz in Table E-1"
 
 
@@ -97,9 +100,18 @@ def test_inconsistencies_say_when_the_thesis_claims_quote_no_rcas_value(tmp_path
     assert rows["Tables 5-5, E-1"]["evidence"].endswith("not quoted in the thesis claims in Table E-1")
 
 
+def test_inconsistencies_name_the_study_of_missing_evidence(tmp_path):
+    loaded, datasets, tables = report_inputs(tmp_path)
+    datasets["s5_table_5-5"] = xr.Dataset()
+    rows = {p["where"]: p for p in report.inconsistencies(loaded, datasets, tables, THESIS)}
+    assert rows["Tables C-4, C-5"]["evidence"] == ("not computed yet: study S5 is to add `blade_mass_integral` "
+                                                   "to s5_table_5-5")
+    assert "0.0367 kg m2" in rows["Table C-1"]["evidence"]
+
+
 def test_inconsistencies_refuse_mismatched_length_units(tmp_path):
     loaded, datasets, tables = report_inputs(tmp_path)
-    datasets["s6_nonlinear_spring"]["static_displacement"].attrs["units"] = "m"
+    datasets["s6_nonlinear_spring"]["constant_spring_static_displacement"].attrs["units"] = "m"
     with pytest.raises(ValueError, match="rotor radius in ft"):
         report.inconsistencies(loaded, datasets, tables, THESIS)
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from rotorabs import linear, rotors
-from rotorabs.models.blade import absorber, beam, modes
+from rotorabs.models.blade import absorber, beam, modes, spectral
 from rotorabs.studies import s5_modes
 
 # thesis values (Byers 2006), see /work/shared/claims.csv
@@ -114,9 +114,31 @@ def test_table_5_6_hart_lag_damping():
     np.testing.assert_allclose(got, s5_modes.table_5_6(n_elements=40).lag_damping.values, rtol=0.01)
 
 
-def test_bo105_first_lag_frequency_and_fig_5_5():
-    nu = s5_modes.bo105_first_lag_frequency()
-    assert 0.64 < nu < 0.67
+def _lowest_undamped(system):
+    lam = np.linalg.eigvals(np.linalg.solve(system.M, system.K))
+    return float(np.sqrt(np.sort(lam.real)[0]))
+
+
+def test_bo105_first_lag_frequency_bounds_and_convergence():
+    """The thesis prints no first lag frequency of the elastic BO-105-type blade (searched: thesis
+    text and claims table), so the value is checked by bounds and convergence, not a band.
+
+    Precone 0: no gyroscopic terms, the lag mode is the lowest mode and Rayleigh-Ritz applies.
+    Upper: the in-plane-only beam at the same pitch and mesh is the coupled beam restricted to
+    w = 0. Lower: the coupled bending stiffness is at least EI_flap in every direction, so the
+    lag-only beam with EI_flap (exact, Chebyshev collocation) bounds it from below. Nested meshes:
+    6 >= 12 >= 24 elements, differences falling at the Hermite-cubic rate h^4 (16 per halving)."""
+    data = rotors.blade_section(rotors.load("bo105"))
+    nu = {n: s5_modes.bo105_first_lag_frequency(n_elements=n) for n in (6, 12, 24)}
+    in_plane = beam.assemble(data.section, beam.mesh(6), directions=("lag",), collective=data.collective)
+    assert nu[6] <= _lowest_undamped(in_plane) * (1 + 1e-12)
+    ei_flap = rotors.load("bo105").parameters["EI_flap_nondim"].value
+    assert nu[24] >= spectral.rotating_beam_frequencies(ei_flap, n_modes=1, direction="lag")[0]
+    assert nu[6] > nu[12] > nu[24]
+    assert (nu[6] - nu[12]) / (nu[12] - nu[24]) == pytest.approx(16, rel=0.25)
+
+
+def test_fig_5_5_lag_shapes():
     shapes = s5_modes.fig_5_5()
     v = shapes.lag_shape
     np.testing.assert_allclose(v.sel(x=1.0).values, 1.0)

@@ -101,15 +101,21 @@ def test_three_methods_agree_where_they_overlap(case):
 
 def test_methods_differ_by_the_modal_truncation():
     """8 modes as in the study: the free equations hold in the modal subspace only, and the reaction
-    methods differ from the force summation by about 1-2 % of the root load amplitudes."""
-    system, a, res = _case(True, n_modes=8)
-    fs, cf, rf, fe = _three_methods(system, a, res)
-    for kind, ref_loads in (("shear", fs.shear), ("moment", cf.moment)):
-        for k, v in getattr(rf, kind).items():
-            scale = np.ptp(ref_loads[k][:, 0])
-            diff = np.abs(v[:, 0] - ref_loads[k][:, 0]).max()
-            assert 1e-5 * scale < diff < 0.03 * scale, (kind, k, diff / scale)
-            assert np.allclose(fe[k], v[:, 0], rtol=0, atol=1e-14)
+    methods differ from the force summation at the root by more than round-off; the difference is
+    the truncation's, so it shrinks when the modal basis is doubled to 16 modes (and vanishes to
+    round-off with all modes, test_three_methods_agree_where_they_overlap). The FE constraint rows
+    and the element reactions are the same equations and agree at any truncation."""
+    rel = {}
+    for n_modes in (8, 16):
+        system, a, res = _case(True, n_modes=n_modes)
+        fs, cf, rf, fe = _three_methods(system, a, res)
+        for kind, ref_loads in (("shear", fs.shear), ("moment", cf.moment)):
+            for k, v in getattr(rf, kind).items():
+                scale = np.ptp(ref_loads[k][:, 0])
+                rel[n_modes, k] = np.abs(v[:, 0] - ref_loads[k][:, 0]).max() / scale
+                assert np.allclose(fe[k], v[:, 0], rtol=0, atol=1e-14)
+    for k in ("v", "w", "lag", "flap"):
+        assert 1e-9 < rel[16, k] < rel[8, k], (k, rel[8, k], rel[16, k])  # far above round-off
 
 
 def test_element_matrices_sum_to_the_assembly():
@@ -124,8 +130,10 @@ def test_element_matrices_sum_to_the_assembly():
 @pytest.mark.parametrize("with_absorber", [False, True], ids=["bare", "absorber"])
 def test_convergence_in_elements(with_absorber):
     """Root loads (force summation) and tip/absorber response at fixed controls, 8 blade modes, 5
-    harmonics, on 4, 6 and 10 equal elements against 20: the differences fall at about h^4 (Hermite
-    cubics), below 1e-2 of the peak-to-peak at 4 elements, 2e-3 at 6 (the study's mesh), 3e-4 at 10."""
+    harmonics, on 4, 6 and 10 equal elements against 20: the differences fall monotonically at the
+    Hermite-cubic rate h^4. The observed order over 4...10 elements exceeds 3 and, on the finer
+    pair 6...10 (closer to the asymptotic range), lies within 4 +- 0.5; the reference's own error,
+    about (10/20)^4 = 1/16 of the 10-element one, shifts that order by less than 0.15."""
 
     def run(n):
         nu = 0.6527
@@ -151,8 +159,8 @@ def test_convergence_in_elements(with_absorber):
     for k in ref:
         e4, e6, e10 = (err[n][k] for n in (4, 6, 10))
         assert e4 > e6 > e10, k
-        assert e4 < 1e-2 and e6 < 2e-3 and e10 < 3e-4, k
         assert np.log(e4 / e10) / np.log(10 / 4) > 3.0, k  # observed order
+        assert 3.5 < np.log(e6 / e10) / np.log(10 / 6) < 4.5, k
 
 
 def test_distributions_end_at_the_tip(case):

@@ -187,9 +187,14 @@ def test_alpha_f_tuning_and_static_divergence():
     rpm_div = gr.divergence_rpm(ROTOR)
     assert 900 < rpm_div < 915  # "a little above 900 RPM"
     np.testing.assert_array_equal(div, RPM >= rpm_div)
-    # thesis: 540-830 RPM <-> alpha_f 1.5-0.5; this model gives 1.58 and 0.69 (reported)
-    assert np.interp(540, RPM, af) == pytest.approx(1.58, abs=0.01)
-    assert np.interp(830, RPM, af) == pytest.approx(0.69, abs=0.01)
+    # Eq. 3.84: one spring k_a / m_a = (alpha_f omega_zeta)^2 + Omega^2 at every rotor speed, and
+    # divergence exactly where Omega^2 reaches it
+    omega = RPM * np.pi / 30
+    ka_ma = (af[ok] * gr.lag_frequency(ROTOR, RPM[ok])) ** 2 + omega[ok] ** 2
+    np.testing.assert_allclose(ka_ma, ka_ma[0], rtol=1e-12)
+    assert (rpm_div * np.pi / 30) ** 2 == pytest.approx(ka_ma[0], rel=1e-12)
+    # thesis: 540-830 RPM <-> alpha_f 1.5-0.5 (the values are compared in the S3 claims, test_s3)
+    assert np.interp(540, RPM, af) > 1.0 > np.interp(830, RPM, af)
     res = gr.sweep(ROTOR, RPM, 0.5, 0.3, 0.03)
     assert np.all(np.isnan(res.decay_rate[res.diverged])) and res.diverged.any()
     assert np.all(np.isfinite(res.decay_rate[~res.diverged]))
@@ -208,7 +213,11 @@ def test_baseline_lag_roll_instability_near_750_rpm():
     i_lag, i_roll = res.mode("regressing_lag"), res.mode("body_roll")
     assert res.decay_rate[k, i_lag] < 0
     assert abs(res.frequency_hz[k, i_lag] - res.frequency_hz[k, i_roll]) < 0.3
-    assert res.frequency_hz[k, i_roll] == pytest.approx(3.85, abs=0.2)
+    # the coalescence sits where the uncoupled regressing lag, Omega - omega_zeta, meets the body
+    # roll frequency (4.0 Hz, thesis Table C-1)
+    regressing = worst / 60 - gr.lag_frequency(ROTOR, worst) / (2 * np.pi)
+    assert abs(res.frequency_hz[k, i_roll] - regressing) < 0.3
+    assert abs(res.frequency_hz[k, i_roll] - 4.0) < 0.3
 
 
 MODES_NO_ABSORBER = ("regressing_flap", "progressing_flap", "regressing_lag", "progressing_lag",

@@ -260,5 +260,7 @@ def test_editing_a_rotor_file_reruns_the_studies_that_read_it(checkout, tmp_path
     rotor = edited / "rotorabs/rotors/afdd.yaml"
     rotor.write_text(rotor.read_text() + "\n# an edit\n")
     after = planned_jobs(snakemake(edited, "-n"))
-    assert {"s3_sweep", "s3_baseline", "s3_sensitivity", "report"} <= set(after) - set(before)
+    # (an earlier test may have left other jobs to do: only what the edit adds counts)
+    assert {"s3_sweep", "s3_baseline", "s3_sensitivity"} <= set(after) - set(before)
+    assert "report" in after
     assert not {"s2_modal", "s5_table_5_5", "s6_nonlinear_spring"} & (set(after) - set(before))

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from rotorabs.claims import REPRODUCED, load_thesis_claims
+from rotorabs.claims import REPRODUCED, default_tolerance, load_thesis_claims
 from rotorabs.datasets import check_conventions
 from rotorabs.studies import s2, s4
 from rotorabs.studies.two_dof import RAD_TO_DEG
@@ -89,17 +89,27 @@ def test_sensitivity(sensitivity, comparison):
     "S4.chordwise_stroke.a=0.7", "S4.radial_stroke.a=0.7", "S4.chordwise_stroke.tip",
 ])
 def test_reproduced_claims(claims, cid):
+    """Within the claims table's default tolerance of the thesis value (5 % or half a printed digit,
+    computed here from the thesis value, not read back from the row)."""
     row = claims.loc[cid]
+    thesis = load_thesis_claims(THESIS_CLAIMS).set_index("id").loc[cid, "thesis_value"]
+    assert row["thesis_value"] == thesis
+    assert abs(float(row["computed_value"]) - float(thesis)) <= default_tolerance(thesis) + 1e-12
     assert row["status"] == REPRODUCED, row["note"]
-    assert abs(row["computed_value"] - float(row["thesis_value"])) <= row["tolerance"]
 
 
 @pytest.mark.parametrize("a, thesis", [(0.3, 1.1), (0.5, 3.3), (0.7, 7.5)])
-def test_chordwise_maxima_within_ten_percent(claims, a, thesis):
-    """e = c_a = 0 gives the chordwise maxima to about 10 % (reported as differing beyond 5 %)."""
+def test_chordwise_maxima_status_follows_the_tolerance(claims, comparison, a, thesis):
+    """The chordwise maxima (e = c_a = 0): the row's value is the dataset's maximum over alpha_f,
+    and its status follows from that value and the default tolerance, with a note when it differs."""
     row = claims.loc[f"S4.chordwise_max.a={a:g}"]
     assert float(row["thesis_value"]) == thesis
-    assert abs(row["computed_value"] / thesis - 1) < 0.10
+    peak = 100 * comparison["damping_ratio"].sel(absorber="chordwise", mode="lag", a=a, zeta_a=0.3,
+                                                 alpha_m=0.05).max("alpha_f")
+    assert float(row["computed_value"]) == pytest.approx(float(peak), abs=5e-3)
+    within = abs(float(row["computed_value"]) - thesis) <= default_tolerance(str(thesis)) + 1e-12
+    assert row["status"] == (REPRODUCED if within else "differs")
+    assert within or len(row["note"]) > 0
 
 
 def test_claims_cover_every_s4_row(claims):

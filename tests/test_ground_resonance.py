@@ -193,7 +193,7 @@ def test_alpha_f_tuning_and_static_divergence():
     ka_ma = (af[ok] * gr.lag_frequency(ROTOR, RPM[ok])) ** 2 + omega[ok] ** 2
     np.testing.assert_allclose(ka_ma, ka_ma[0], rtol=1e-12)
     assert (rpm_div * np.pi / 30) ** 2 == pytest.approx(ka_ma[0], rel=1e-12)
-    # thesis: 540-830 RPM <-> alpha_f 1.5-0.5 (the values are compared in the S3 claims, test_s3)
+    # thesis: 540-830 RPM <-> alpha_f 1.5-0.5 (the values are compared in the S3 claims table)
     assert np.interp(540, RPM, af) > 1.0 > np.interp(830, RPM, af)
     res = gr.sweep(ROTOR, RPM, 0.5, 0.3, 0.03)
     assert np.all(np.isnan(res.decay_rate[res.diverged])) and res.diverged.any()

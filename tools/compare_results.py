@@ -40,7 +40,10 @@ def compare(old, new, rtol):
         elif a.dtype.kind in "fiucb" and b.dtype.kind in "fiucb":
             rel = relative_difference(a.values, b.values)
             if rel > rtol:
-                lines.append(f"  differs  {name}: largest relative difference {rel:.3g}")
+                absolute = float(np.nanmax(np.abs(a.values.astype(float) - b.values.astype(float))))
+                count = int(np.sum(~np.isclose(a.values, b.values, rtol=rtol, atol=0.0, equal_nan=True)))
+                lines.append(f"  differs  {name}: largest relative difference {rel:.3g}, largest absolute "
+                             f"{absolute:.3g}, {count} of {a.size} entries")
                 differing += 1
         elif not np.array_equal(a.values, b.values):
             lines.append(f"  differs  {name} (non-numeric values)")

@@ -11,7 +11,7 @@ rotors:             # rotor data files (every value with its source); point one 
   hart1: rotorabs/rotors/hart1.yaml   # HART I rotor, thesis Tables C-4...C-7 (S5, SE)
 
 figure_files:       # how figures are written: formats (png, pdf) and PNG resolution (dots per inch)
-  formats: [png, pdf]
+  formats: [png]    # PDF as well: --configfile config/pdf.yaml (the default run stays within its time budget)
   dpi: 150
 
 s2:

@@ -2,6 +2,9 @@
 # (snakemake --configfile config/test.yaml). Only what differs from the default is stated; a list
 # replaces the default's list, a mapping is merged key by key.
 
+figure_files:
+  formats: [png, pdf]         # both writers are exercised
+
 s2:
   grid:
     a: [0.3, 0.7]

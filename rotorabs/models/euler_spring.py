@@ -31,7 +31,6 @@ shortened with speed so that ``P_cr`` follows ``margin`` times the load
 from __future__ import annotations
 
 import numpy as np
-from scipy.special import ellipe, ellipk
 
 __all__ = ["critical_load", "elastica", "post_buckled_stiffness", "force", "tangent_stiffness"]
 
@@ -44,6 +43,8 @@ def critical_load(EI, L, ends="pinned"):
 
 def elastica(modulus):
     """Exact pinned-pinned post-buckling: ``(P / P_cr, Delta / L)`` for elliptic modulus ``k`` (< 1)."""
+    from scipy.special import ellipe, ellipk  # here: only the Euler-spring job needs scipy.special
+
     m = np.asarray(modulus, dtype=float) ** 2  # scipy takes the parameter m = k^2
     K, E = ellipk(m), ellipe(m)
     return (2.0 * K / np.pi) ** 2, 2.0 * (1.0 - E / K)

@@ -36,7 +36,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from rotorabs.models import rigid_blade_radial
 
@@ -163,6 +162,8 @@ def simulate(system: TwoDof, spring: PiecewiseSpring | None, t_end, t_impulse, l
     if max_step is None:
         k_max = system.k_a if spring is None else max(spring.k_static, spring.k_dynamic)
         max_step = 0.05 * 2 * np.pi / np.sqrt(k_max / system.m_a)
+    from scipy.integrate import solve_ivp  # here: importing the model must not cost scipy.integrate
+
     t_out = np.linspace(0.0, t_end, n_out)
     segments = []
     y0 = np.zeros(4)

@@ -18,7 +18,6 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import xarray as xr
-from scipy.optimize import minimize_scalar
 
 from rotorabs import linear
 from rotorabs.claims import claim_row, load_thesis_claims, study_table, thesis_value
@@ -145,6 +144,8 @@ def identify_nu_zeta(cases: pd.DataFrame, bounds=(0.6, 0.85)) -> float:
     tuning of the model: the value is reported next to its residuals.
     """
     thesis = cases["thesis"].to_numpy()
+    from scipy.optimize import minimize_scalar  # here: only this job needs scipy.optimize
+
     res = minimize_scalar(lambda nu: np.sum((_case_damping(cases, nu)[0] - thesis) ** 2),
                           bounds=bounds, method="bounded", options={"xatol": 1e-6})
     return float(res.x)

@@ -23,7 +23,6 @@ import re
 import numpy as np
 import pandas as pd
 import xarray as xr
-from scipy.optimize import brentq
 
 from rotorabs import rotors
 from rotorabs.claims import claim_row, load_thesis_claims, thesis_value
@@ -266,6 +265,8 @@ def root_offset_for_lag_frequency(nu_target, rotor="bo105", n_elements=6, collec
     def f(r0):
         nodes = beam.mesh(n_elements, root=r0)
         return float(_bare_lag_frequency(section, nodes, coll, data.precone)[0]) - nu_target
+
+    from scipy.optimize import brentq  # here, not at the top: the other S5 jobs do not need scipy.optimize
 
     return float(brentq(f, *bracket, xtol=1e-10))
 

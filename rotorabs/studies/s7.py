@@ -30,7 +30,6 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import xarray as xr
-from scipy.integrate import solve_ivp
 
 from rotorabs import rotors
 from rotorabs.claims import claim_row, load_thesis_claims, study_table, thesis_value
@@ -82,6 +81,8 @@ def simulate_cycle(system, lag_amplitude_deg=1.0, n_revolutions=30, n_per_rev=40
     def rhs(t, y):
         f = np.array([M0 * np.cos(Om * t), 0.0])
         return np.concatenate([y[2:], Minv @ (f - C @ y[2:] - K @ y[:2])])
+
+    from scipy.integrate import solve_ivp  # here: the power map and the claims do not integrate
 
     T = 2 * np.pi / Om
     t_last = np.linspace((n_revolutions - 1) * T, n_revolutions * T, n_per_rev + 1)

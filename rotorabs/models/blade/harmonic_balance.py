@@ -28,10 +28,17 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 __all__ = ["basis", "harmonic_labels", "Response", "modal_problem", "solve", "integrate",
            "steady_state", "dynamic_load"]
+
+
+def _solve_ivp():
+    """``scipy.integrate.solve_ivp``, imported when a time integration runs: the harmonic-balance jobs
+    never integrate, and scipy.integrate is most of their start-up."""
+    from scipy.integrate import solve_ivp
+
+    return solve_ivp
 
 
 def basis(n_harmonics, psi):
@@ -203,7 +210,7 @@ def steady_state(problem, tol=1e-6, max_revolutions=2000, initial=None, points_p
     y = np.zeros(2 * m) if initial is None else np.asarray(initial, dtype=float)
     t_eval = 2.0 * np.pi * np.arange(points_per_rev + 1) / points_per_rev
     for rev in range(1, max_revolutions + 1):
-        sol = solve_ivp(rhs, (0.0, 2.0 * np.pi), y, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
+        sol = _solve_ivp()(rhs, (0.0, 2.0 * np.pi), y, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
         if not sol.success:
             raise RuntimeError(sol.message)
         change = np.abs(sol.y[:, -1] - y).max()
@@ -225,7 +232,7 @@ def integrate(problem, revolutions, initial=None, points_per_rev=72, rtol=1e-9, 
     y0 = np.zeros(2 * m) if initial is None else np.asarray(initial, dtype=float)
     t_end = 2.0 * np.pi * revolutions
     t_eval = t_end - 2.0 * np.pi + 2.0 * np.pi * np.arange(points_per_rev) / points_per_rev
-    sol = solve_ivp(rhs, (0.0, t_end), y0, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
+    sol = _solve_ivp()(rhs, (0.0, t_end), y0, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
     if not sol.success:
         raise RuntimeError(sol.message)
     return np.mod(sol.t, 2.0 * np.pi), sol.y[:m].T, sol.y[m:].T

@@ -53,6 +53,7 @@ localrules:
     se_claims,
     s6_claims,
     s7_claims,
+    scorecard,
 
 
 rule all:

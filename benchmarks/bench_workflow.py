@@ -8,7 +8,7 @@ It copies the repository (the files a fresh clone holds) into a temporary direct
 - wall time of the full reproduction from an empty results/ (``snakemake --cores 2``) and of a
   no-op rerun, with their ratio (the baseline: nothing to do costs Snakemake's own start-up);
 - what ``snakemake -n`` plans after the finished checkout is moved to another directory (nothing);
-- what reruns after one figure family's module is edited (that family, the report and the bundle);
+- what reruns after one figure family's module is edited (that family and the report);
 - the start-up of a compute job and of a figure job: the import time of what their scripts import
   (``python -X importtime``), against a bare interpreter;
 - per rule, from the ``benchmark:`` files: jobs, wall and CPU seconds, grouped into compute, tables,
@@ -86,6 +86,8 @@ def category(rule):
         return "rendering"
     if rule in ("report", "publish"):
         return rule
+    if rule == "scorecard":
+        return "tables"
     return "tables" if rule.endswith(("_files", "_table", "_claims")) else "compute"
 
 
@@ -136,8 +138,8 @@ def main():
     print(f"| no-op rerun (the baseline: Snakemake start-up and planning) | {t_noop:.2f} s | <= 2 s |")
     print(f"| ratio full / no-op | {t_full / t_noop:.0f} x | |")
     print(f"| `snakemake -n` in a moved checkout | {planned(moved_plan) or 'nothing to do'} | nothing |")
-    print(f"| `snakemake -n` after editing {EDITED_FAMILY_MODULE} | {planned(edited_plan)} | that family, "
-          "report, publish |")
+    print(f"| `snakemake -n` after editing {EDITED_FAMILY_MODULE} | {planned(edited_plan)} | that family "
+          "and the report |")
     print(f"| start-up of a compute job (imports, worst of {len(compute_start)} study modules) | {c_max:.2f} s "
           f"(+{bare:.2f} s interpreter) | <= 1.5 s |")
     print(f"| start-up of a figure job (imports, worst of {len(figure_start)} family modules) | {f_max:.2f} s "

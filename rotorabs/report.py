@@ -249,9 +249,17 @@ def render(figures: list[dict], tables: list[dict], card: pd.DataFrame, captions
     return "\n".join(parts)
 
 
+def scorecard_frame(thesis_claims, **claims) -> pd.DataFrame:
+    """:func:`scorecard` of the thesis claims (CSV path or DataFrame) and one claims table per study,
+    passed by study name (``S2=...``; CSV path or DataFrame)."""
+    return scorecard({s: c if isinstance(c, pd.DataFrame) else pd.read_csv(c) for s, c in claims.items()},
+                     load_thesis_claims(thesis_claims))
+
+
 def build(figures: list[dict], tables: list[dict], claims: dict, thesis_claims, captions, rotors: dict,
-          datasets: dict, html_path, csv_path) -> pd.DataFrame:
-    """Write the report page to ``html_path`` and the claims scorecard to ``csv_path``; return the scorecard.
+          datasets: dict, html_path, csv_path=None) -> pd.DataFrame:
+    """Write the report page to ``html_path`` (and the claims scorecard to ``csv_path`` unless it is
+    ``None``: the workflow writes it in its own job); return the scorecard.
 
     figures : dicts ``{number, module, png, dataset, context}`` as :func:`render` takes them; ``png`` a
         file the page embeds as it is.
@@ -275,10 +283,11 @@ def build(figures: list[dict], tables: list[dict], claims: dict, thesis_claims, 
     if missing:
         raise KeyError(f"report inputs missing: {', '.join(missing)}")
     thesis = load_thesis_claims(thesis_claims)
-    card = scorecard({s: c if isinstance(c, pd.DataFrame) else pd.read_csv(c) for s, c in claims.items()}, thesis)
+    card = scorecard_frame(thesis, **claims)
     loaded = {n: d if isinstance(d, xr.Dataset) else open_dataset(d) for n, d in datasets.items() if n in DATASETS}
     problems = inconsistencies({n: rotor_files.load(rotors[n]) for n in ROTORS}, loaded, tables, thesis)
     frame = captions if isinstance(captions, pd.DataFrame) else pd.read_csv(captions)
-    write_text(card.to_csv(index=False), csv_path)
+    if csv_path is not None:
+        write_text(card.to_csv(index=False), csv_path)
     write_text(render(figures, tables, card, frame, problems, __version__), html_path)
     return card

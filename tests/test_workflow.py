@@ -177,7 +177,8 @@ def test_editing_one_figure_family_reruns_only_that_family(checkout, tmp_path):
     shutil.copytree(checkout, moved, symlinks=True)
     module = moved / "rotorabs/figures/s3_ground_resonance.py"
     module.write_text(module.read_text() + "\n# an edit to the plotting code\n")
-    assert planned_jobs(snakemake(moved, "-n")) == {"figures": 1, "report": 1, "publish": 1, "all": 1}
+    # the bundle holds datasets and the scorecard, no figures: it is not rebuilt
+    assert planned_jobs(snakemake(moved, "-n")) == {"figures": 1, "report": 1, "all": 1}
     result = snakemake(moved, "-n", "--summary")
     assert "results/figures/s3_ground_resonance" in result.stdout
 
@@ -239,9 +240,9 @@ def test_a_misspelt_rule_argument_fails_planning_with_rule_and_name(checkout, tm
 def test_changing_an_s2_value_reruns_only_what_depends_on_it(checkout, tmp_path):
     changed = overlay(tmp_path, "changed.yaml", {"s2": {"nu_zeta": 0.72}})
     plan = planned_jobs(snakemake(checkout, "-n", configfiles=(TEST_CONFIG, changed)))
-    # the S2 datasets, the three S2 figure families, its claims, the report and the bundle; nothing else
+    # the S2 datasets, the three S2 figure families, its claims, the scorecard, the report and the bundle
     assert plan == {"all": 1, "s2_modal": 1, "s2_frf": 1, "s2_amplitude_1rev": 1, "figures": 3, "s2_claims": 1,
-                    "report": 1, "publish": 1}
+                    "scorecard": 1, "report": 1, "publish": 1}
     before = digests(checkout)
     assert snakemake(checkout, configfiles=(TEST_CONFIG, changed)).returncode == 0
     after = digests(checkout)

@@ -13,8 +13,29 @@ REPORT_FIGURES = [
 ]
 
 
+rule scorecard:
+    """The claims scorecard: every thesis claim with its computed value and status (CSV)."""
+    input:
+        **REPORT_CLAIMS,
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        csv=REPORT_TARGETS[1],
+    params:
+        function="rotorabs.report.scorecard_frame",
+        kwargs={},
+        solver=solver("rotorabs.report"),
+    log:
+        "results/logs/scorecard.log",
+    benchmark:
+        "results/benchmarks/scorecard.tsv"
+    conda:
+        ENV
+    script:
+        "../scripts/write_table.py"
+
+
 rule report:
-    """The reproduction report (HTML, figures embedded) and the claims scorecard (CSV)."""
+    """The reproduction report (HTML, figures embedded), from every figure family, table and claims table."""
     input:
         figures=[figure_dir(f) for f in FIGURE_FAMILIES],
         tables=[t["csv"] for t in REPORT_TABLES],
@@ -25,7 +46,6 @@ rule report:
         datasets=list(REPORT_DATASETS.values()),
     output:
         html=REPORT_TARGETS[0],
-        csv=REPORT_TARGETS[1],
     params:
         figures=REPORT_FIGURES,
         tables=REPORT_TABLES,

@@ -1,4 +1,4 @@
-"""Snakemake job: the reproduction report (HTML) and the claims scorecard (CSV)."""
+"""Snakemake job: the reproduction report (HTML)."""
 
 from rotorabs.jobs import start_log
 from rotorabs.report import build
@@ -6,4 +6,4 @@ from rotorabs.report import build
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 start_log(sm.log[0])
 build(sm.params.figures, sm.params.tables, sm.params.claims, sm.input.thesis_claims, sm.input.captions,
-      sm.params.rotors, sm.params.datasets, sm.output.html, sm.output.csv)
+      sm.params.rotors, sm.params.datasets, sm.output.html)

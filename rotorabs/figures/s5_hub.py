@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from rotorabs.figures import s5_response_style as rs
-from rotorabs.figures.style import figure_spec
+from rotorabs.figures.style import figure_spec, finish
 
 FIGURES = rs.view_figures("hub")
 """Thesis figure number -> harmonic (``quantity``: 0 or 4), dataset key, (a, zeta_a), title."""
@@ -34,10 +34,7 @@ def hub_figure(ds, spec):
     ax.axhline(0.0, color="k", lw=0.6)
     what = "Steady" if harmonic == 0 else "Vibratory (4/rev amplitude)"
     ax.set_ylabel(f"{what} Hub Loads (Forces - lbf, Moments - ft-lbf)", fontsize=8)
-    ax.legend(fontsize=8)
-    ax.set_title(spec["title"], fontsize=9)
-    fig.tight_layout()
-    return fig
+    return finish(fig, ax, spec["title"])
 
 
 def draw(datasets: dict, number: str):

@@ -10,7 +10,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 
 from rotorabs.figures import s5_response_style as rs
-from rotorabs.figures.style import figure_spec
+from rotorabs.figures.style import figure_spec, finish
 
 FIGURES = rs.view_figures("root")
 """Thesis figure number -> load (``quantity``), dataset key, (a, zeta_a), title."""
@@ -27,10 +27,7 @@ def root_figure(ds, spec):
         ax.plot(x, y, rs.style(float(m)), color=rs.colour(float(m)), lw=1.4, label=rs.label(float(m)))
     rs.azimuth_axis(ax)
     ax.set_ylabel(f"Blade Root {rs.YLABEL[q]} ({rs.UNITS[q]})")
-    ax.legend(fontsize=8)
-    ax.set_title(spec["title"], fontsize=9)
-    fig.tight_layout()
-    return fig
+    return finish(fig, ax, spec["title"])
 
 
 def draw(datasets: dict, number: str):

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 
-from rotorabs.figures.style import figure_spec
+from rotorabs.figures.style import figure_spec, finish
 
 FIGURES = {
     "D-1": {"fmax": 25.0, "title": "Frequency response function with and without absorber"},
@@ -39,10 +39,7 @@ def frf_figure(ds, spec):
     ax.set_xlabel("Frequency (/rev)")
     ax.set_ylabel("Frequency Response Magnitude (log)")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    ax.set_title(spec["title"], fontsize=9)
-    fig.tight_layout()
-    return fig
+    return finish(fig, ax, spec["title"])
 
 
 def draw(datasets: dict, number: str):

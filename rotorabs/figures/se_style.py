@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from rotorabs.figures import style
+
 
 def azimuth_axis(ax):
     """Blade azimuth 0-360 deg x axis, ticks every 45 deg."""
@@ -18,12 +20,8 @@ def azimuth_axis(ax):
 
 
 def finish(fig, ax, title, legend=True):
-    """Legend, the small title line and a tight layout; returns ``fig``."""
-    if legend:
-        ax.legend(loc="best")
-    ax.set_title(title, fontsize=8)
-    fig.tight_layout()
-    return fig
+    """:func:`rotorabs.figures.style.finish` with the Appendix-E figures' smaller title line."""
+    return style.finish(fig, ax, title, title_size=8, legend=legend)
 
 
 def title(number: str, spec: dict) -> str:

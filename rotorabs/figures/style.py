@@ -91,6 +91,15 @@ def save_figure(fig, stem, formats=("png", "pdf"), dpi=150) -> list[Path]:
     return paths
 
 
+def finish(fig, ax, title, title_size=9, legend=True):
+    """The closing steps of a single-axis figure: legend (rcParams size), title line, tight layout; returns ``fig``."""
+    if legend:
+        ax.legend()
+    ax.set_title(title, fontsize=title_size)
+    fig.tight_layout()
+    return fig
+
+
 def figure_spec(figures: dict, number: str, module: str) -> dict:
     """The spec of figure ``number`` in ``figures`` (a family's ``FIGURES``); a KeyError names it otherwise."""
     try:

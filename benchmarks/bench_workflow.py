@@ -12,7 +12,9 @@ It copies the repository (the files a fresh clone holds) into a temporary direct
 - the start-up of a compute job and of a figure job: the import time of what their scripts import
   (``python -X importtime``), against a bare interpreter;
 - per rule, from the ``benchmark:`` files: jobs, wall and CPU seconds, grouped into compute, tables,
-  rendering, report and publish, with the start-up share.
+  rendering, report and publish, with the start-up share, and the longest job;
+- the machine's speed before and after (a fixed numpy workload): on a shared machine the same run
+  varies by tens of percent, and this says how fast the machine was.
 """
 
 import argparse
@@ -71,6 +73,21 @@ def import_seconds(statement, repeat=3):
     return best
 
 
+REFERENCE = ("import numpy as np; a = np.random.default_rng(0).random((400, 400)); "
+             "[np.linalg.eigvals(a) for _ in range(8)]")
+
+
+def reference_seconds(repeat=3):
+    """Best-of-``repeat`` wall time of a fixed numpy workload in a fresh interpreter: how fast this
+    machine is right now (a shared 2-core machine varies by tens of percent between runs)."""
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-c", REFERENCE], check=True)
+        times.append(time.perf_counter() - t0)
+    return min(times)
+
+
 def interpreter_seconds(repeat=3):
     """Best-of-``repeat`` wall time of a bare ``python -c pass``."""
     times = []
@@ -91,8 +108,14 @@ def category(rule):
     return "tables" if rule.endswith(("_files", "_table", "_claims")) else "compute"
 
 
+def job_times(checkout):
+    """Wall seconds of every job, by its benchmark file's name, from results/benchmarks/*.tsv."""
+    return {tsv.stem: float(next(csv.DictReader(tsv.open(), delimiter="\t"))["s"])
+            for tsv in sorted((checkout / "results/benchmarks").glob("*.tsv"))}
+
+
 def rule_times(checkout):
-    """{category: [jobs, wall s, cpu s]} and per rule, from results/benchmarks/*.tsv."""
+    """Per rule: [jobs, wall s, cpu s], from results/benchmarks/*.tsv."""
     per_rule = defaultdict(lambda: [0, 0.0, 0.0])
     for tsv in sorted((checkout / "results/benchmarks").glob("*.tsv")):
         row = next(csv.DictReader(tsv.open(), delimiter="\t"))
@@ -109,6 +132,7 @@ def main():
     parser.add_argument("--configfile", action="append", default=[], help="overlay(s) merged onto the default")
     args = parser.parse_args()
     extra = [a for f in args.configfile for a in ("--configfile", str(Path(f).resolve()))]
+    speed_before = reference_seconds()
     with tempfile.TemporaryDirectory() as tmp:
         checkout = copy_of_repository(Path(tmp) / "rotorabs")
         t_plan, plan = snakemake(checkout, "-n", *extra)
@@ -118,6 +142,7 @@ def main():
         assert "Nothing to be done" in noop, noop[-2000:]
         n_files = sum(1 for p in (checkout / "results").rglob("*") if p.is_file())
         per_rule = rule_times(checkout)
+        longest = max(job_times(checkout).items(), key=lambda kv: kv[1])
         moved = Path(tmp) / "moved" / "rotorabs"
         shutil.copytree(checkout, moved, symlinks=True)
         _, moved_plan = snakemake(moved, "-n", *extra)
@@ -125,12 +150,14 @@ def main():
         module.write_text(module.read_text() + "\n# edited\n")
         _, edited_plan = snakemake(moved, "-n", *extra)
 
+    speed_after = reference_seconds()
     bare = interpreter_seconds()
     compute_start = {m: import_seconds(f"import rotorabs.jobs, {m}") for m in COMPUTE_MODULES}
     figure_start = {m: import_seconds(f"import rotorabs.jobs, rotorabs.figures.style, {m}") for m in FIGURE_MODULES}
     c_max, f_max = max(compute_start.values()), max(figure_start.values())
 
     print(f"DAG: {jobs} jobs, planned in {t_plan:.2f} s; {n_files} files written")
+    print(f"machine speed: reference numpy workload {speed_before:.2f} s before, {speed_after:.2f} s after the runs")
     print()
     print("| measurement | result | target |")
     print("|---|---|---|")
@@ -140,6 +167,7 @@ def main():
     print(f"| `snakemake -n` in a moved checkout | {planned(moved_plan) or 'nothing to do'} | nothing |")
     print(f"| `snakemake -n` after editing {EDITED_FAMILY_MODULE} | {planned(edited_plan)} | that family "
           "and the report |")
+    print(f"| longest job | {longest[0]}: {longest[1]:.1f} s | about 10 s |")
     print(f"| start-up of a compute job (imports, worst of {len(compute_start)} study modules) | {c_max:.2f} s "
           f"(+{bare:.2f} s interpreter) | <= 1.5 s |")
     print(f"| start-up of a figure job (imports, worst of {len(figure_start)} family modules) | {f_max:.2f} s "

@@ -105,7 +105,7 @@ def category(rule):
         return rule
     if rule == "scorecard":
         return "tables"
-    return "tables" if rule.endswith(("_files", "_table", "_claims")) else "compute"
+    return "tables" if rule.endswith("_tables") else "compute"
 
 
 def job_times(checkout):

@@ -88,11 +88,26 @@ def compute_dataset(function: str, kwargs: dict, inputs: dict, output, *, title:
 def write_table(function: str, inputs: dict, csv, md=None, caption: str = "", kwargs=None):
     """Call ``function(**inputs, **kwargs)`` returning a DataFrame; write it as CSV (and Markdown)."""
     frame = resolve(function)(**load_inputs(inputs), **(kwargs or {}))
+    write_frame(frame, csv, md, caption)
+
+
+def write_frame(frame, csv, md=None, caption: str = ""):
+    """Write a DataFrame as CSV and, if ``md`` is given, as Markdown under its caption."""
     write_text(frame.to_csv(index=False), csv)
     if md is not None:
         header = f"**{caption}**\n\n" if caption else ""
         write_text(header + frame.to_markdown(index=False) + "\n", md)
     logging.getLogger("rotorabs.job").info("wrote %s rows to %s", len(frame), csv)
+
+
+def write_tables(tables: list, inputs: dict):
+    """Several tables in one job: each entry ``{function, args, kwargs, csv, md, caption}`` calls
+    ``function`` with ``args`` (parameter -> the name of one of ``inputs``) and ``kwargs``; every input
+    is loaded once."""
+    loaded = load_inputs(inputs)
+    for t in tables:
+        frame = resolve(t["function"])(**{p: loaded[name] for p, name in t["args"].items()}, **t["kwargs"])
+        write_frame(frame, t["csv"], t.get("md"), t.get("caption", ""))
 
 
 def make_figures(module: str, numbers: list, inputs: dict, out_dir, formats=("png", "pdf"), dpi=150):

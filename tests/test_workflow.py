@@ -229,19 +229,20 @@ def test_a_misspelt_rule_argument_fails_planning_with_rule_and_name(checkout, tm
     shutil.copytree(checkout, edited, symlinks=True)
     rules = edited / "workflow/rules/s2.smk"
     text = rules.read_text()
-    assert "        table=S2_DATA[" in text
-    rules.write_text(text.replace("        table=S2_DATA[", "        tabel=S2_DATA[", 1))
+    assert '"rotorabs.studies.s2.table_5_3_frame", table="table"' in text
+    rules.write_text(text.replace('"rotorabs.studies.s2.table_5_3_frame", table="table"',
+                                  '"rotorabs.studies.s2.table_5_3_frame", tabel="table"'))
     result = snakemake(edited, "-n")
     out = result.stdout + result.stderr
     assert result.returncode != 0
-    assert "in rule s2_table_5_3_files" in out and "'tabel'" in out
+    assert "in rule s2_tables" in out and "table_5_3_frame" in out and "'tabel'" in out
 
 
 def test_changing_an_s2_value_reruns_only_what_depends_on_it(checkout, tmp_path):
     changed = overlay(tmp_path, "changed.yaml", {"s2": {"nu_zeta": 0.72}})
     plan = planned_jobs(snakemake(checkout, "-n", configfiles=(TEST_CONFIG, changed)))
-    # the S2 datasets, the three S2 figure families, its claims, the scorecard, the report and the bundle
-    assert plan == {"all": 1, "s2_modal": 1, "s2_frf": 1, "s2_amplitude_1rev": 1, "figures": 3, "s2_claims": 1,
+    # the S2 datasets, the three S2 figure families, its tables and claims, the scorecard, the report, the bundle
+    assert plan == {"all": 1, "s2_modal": 1, "s2_frf": 1, "s2_amplitude_1rev": 1, "figures": 3, "s2_tables": 1,
                     "scorecard": 1, "report": 1, "publish": 1}
     before = digests(checkout)
     assert snakemake(checkout, configfiles=(TEST_CONFIG, changed)).returncode == 0

@@ -180,28 +180,46 @@ REPORT_TABLES = []  # {number, caption, csv, dataset}
 REPORT_CLAIMS = {}  # study -> claims CSV
 
 
-def report_table(number, stem, caption, dataset):
-    """Register table ``results/tables/<stem>.csv`` and ``.md`` (thesis table ``number``, drawn from
-    ``dataset``) for the report; returns its ``csv``, ``md`` and ``caption`` for the rule."""
-    table = {"csv": f"results/tables/{stem}.csv", "md": f"results/tables/{stem}.md", "caption": caption}
-    REPORT_TABLES.append({"number": number, "caption": caption, "csv": table["csv"], "dataset": dataset})
-    return table
+def table(function, csv, md=None, caption="", kwargs=None, **args):
+    """One table of a study's tables job: ``function(**args, **kwargs)`` returns a DataFrame written to
+    ``csv`` (and ``md`` under ``caption``); ``args`` map the function's parameters to the job's input
+    names (``trim="bo105_trim"``)."""
+    return {"function": function, "args": dict(sorted(args.items())), "kwargs": plain(kwargs or {}), "csv": csv,
+            "md": md, "caption": caption}
+
+
+def report_table(number, stem, caption, dataset, function, **args):
+    """A :func:`table` written to ``results/tables/<stem>.csv`` and ``.md`` and registered for the
+    report as thesis table ``number``, drawn from ``dataset``."""
+    REPORT_TABLES.append({"number": number, "caption": caption, "csv": f"results/tables/{stem}.csv",
+                          "dataset": dataset})
+    return table(function, f"results/tables/{stem}.csv", f"results/tables/{stem}.md", caption, **args)
+
+
+def table_files(tables):
+    """Every file the tables of a job write."""
+    return [f for t in tables for f in (t["csv"], t["md"]) if f]
 
 
 def check_rule_calls(workflow_rules):
-    """Bind every rule's call (params ``function`` with ``kwargs``, plus the named inputs) against the
-    function's signature, read from its source: a misspelt or missing argument stops planning with the
-    rule's name and the argument."""
+    """Bind every rule's calls (params ``function`` with ``kwargs`` and the named inputs, and each of
+    params ``tables``) against the functions' signatures, read from their source: a misspelt or
+    missing argument stops planning with the rule's name and the argument."""
     problems = []
     for entry in workflow_rules:
         params = dict(entry.params.items())
-        if "function" not in params:
-            continue
-        names = [*params.get("kwargs", {}), *(k for k, _ in entry.input.items())]
-        try:
-            check_call(params["function"], names)
-        except TypeError as error:
-            problems.append(f"  in rule {entry.name} -- {error}")
+        inputs = [k for k, _ in entry.input.items()]
+        calls = [(params["function"], [*params.get("kwargs", {}), *inputs])] if "function" in params else []
+        for t in params.get("tables", []):
+            calls.append((t["function"], [*t["args"], *t["kwargs"]]))
+            unknown = sorted(set(t["args"].values()) - set(inputs))
+            if unknown:
+                problems.append(f"  in rule {entry.name} -- {t['function']} takes an input that is not there, {unknown}")
+        for function, names in calls:
+            try:
+                check_call(function, names)
+            except TypeError as error:
+                problems.append(f"  in rule {entry.name} -- {error}")
     if problems:
         raise ValueError("the arguments of some rules do not match the functions they call (nothing was run)\n"
                          + "\n".join(problems))

@@ -48,7 +48,7 @@ rule report:
         html=REPORT_TARGETS[0],
     params:
         figures=REPORT_FIGURES,
-        tables=REPORT_TABLES,
+        report_tables=REPORT_TABLES,
         claims=REPORT_CLAIMS,
         rotors=ROTORS,
         datasets=REPORT_DATASETS,

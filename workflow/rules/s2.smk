@@ -8,8 +8,13 @@ S2_FIGURE_DATA = {"s2_modal": {"modal": S2_DATA["modal"]}, "s2_frf": {"frf": S2_
 figure_families("s2", lambda family: family, S2_FIGURE_DATA.get,
                 {k: S2[k] for k in ("nu_zeta", "zeta_L", "grid", "frf")})
 REPORT_CLAIMS["S2"] = "results/tables/claims_s2.csv"
-S2_TABLE_5_3 = report_table("5-3", "table_5-3", "Table 5-3, rigid-blade column: lag-mode damping (% critical) at "
-                            "alpha_f = 1, at the Chapter-2 and the justified nu_zeta", S2_DATA["table_5-3"])
+S2_TABLES = [
+    report_table("5-3", "table_5-3", "Table 5-3, rigid-blade column: lag-mode damping (% critical) at alpha_f = 1, "
+                 "at the Chapter-2 and the justified nu_zeta", S2_DATA["table_5-3"],
+                 "rotorabs.studies.s2.table_5_3_frame", table="table"),
+    table("rotorabs.studies.s2.claims", REPORT_CLAIMS["S2"], modal="modal", amplitude="amplitude", table="table",
+          thesis_claims="thesis_claims"),
+]
 
 
 rule s2_modal:
@@ -91,50 +96,26 @@ rule s2_table_5_3:
         "../scripts/compute_dataset.py"
 
 
-rule s2_table_5_3_files:
-    """Table 5-3 (rigid column) as CSV and Markdown."""
-    input:
-        table=S2_DATA["table_5-3"],
-    output:
-        csv=S2_TABLE_5_3["csv"],
-        md=S2_TABLE_5_3["md"],
-    params:
-        function="rotorabs.studies.s2.table_5_3_frame",
-        kwargs={},
-        caption=S2_TABLE_5_3["caption"],
-        solver=S2_SOLVER,
-    log:
-        "results/logs/s2_table_5_3_files.log",
-    benchmark:
-        "results/benchmarks/s2_table_5_3_files.tsv"
-    conda:
-        ENV
-    script:
-        "../scripts/write_table.py"
-
-
-rule s2_claims:
-    """S2 claims: every Chapter-2 number of the thesis against the S2 datasets."""
+rule s2_tables:
+    """Table 5-3 (rigid column) and the S2 claims, as CSV and Markdown."""
     input:
         modal=S2_DATA["modal"],
         amplitude=S2_DATA["amplitude_1rev"],
         table=S2_DATA["table_5-3"],
         thesis_claims=THESIS_CLAIMS,
     output:
-        csv=REPORT_CLAIMS["S2"],
+        table_files(S2_TABLES),
     params:
-        function="rotorabs.studies.s2.claims",
-        kwargs={},
+        tables=S2_TABLES,
         solver=S2_SOLVER,
     log:
-        "results/logs/s2_claims.log",
+        "results/logs/s2_tables.log",
     benchmark:
-        "results/benchmarks/s2_claims.tsv"
+        "results/benchmarks/s2_tables.tsv"
     conda:
         ENV
     script:
-        "../scripts/write_table.py"
+        "../scripts/write_tables.py"
 
 
-S2_TARGETS = [*S2_DATA.values(), *rules.s2_table_5_3_files.output, REPORT_CLAIMS["S2"],
-              *study_figure_dirs("s2")]
+S2_TARGETS = [*S2_DATA.values(), *table_files(S2_TABLES), *study_figure_dirs("s2")]

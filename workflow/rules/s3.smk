@@ -6,9 +6,14 @@ S3_DATA = {k: f"results/s3/s3_{k}.nc" for k in ("sweep", "baseline", "sensitivit
 S3_CASES = {"sweep": S3_DATA["sweep"], "baseline": S3_DATA["baseline"]}
 figure_families("s3", lambda family: family, lambda family: S3_CASES, S3)
 REPORT_CLAIMS["S3"] = "results/tables/claims_s3.csv"
-S3_STABILITY = report_table("s3_stability", "s3_stability",
-                            "S3 stability: least-stable decay rate of each Table 3-5 case over the RPM sweep",
-                            f"{S3_DATA['sweep']}, {S3_DATA['baseline']}")
+S3_TABLES = [
+    report_table("s3_stability", "s3_stability",
+                 "S3 stability: least-stable decay rate of each Table 3-5 case over the RPM sweep",
+                 f"{S3_DATA['sweep']}, {S3_DATA['baseline']}", "rotorabs.studies.s3.stability_table",
+                 sweep="sweep", baseline="baseline"),
+    table("rotorabs.studies.s3.claims", REPORT_CLAIMS["S3"], sweep="sweep", baseline="baseline",
+          thesis_claims="thesis_claims"),
+]
 
 
 rule s3_sweep:
@@ -74,47 +79,24 @@ rule s3_sensitivity:
         "../scripts/compute_dataset.py"
 
 
-rule s3_stability_table:
-    """S3 stability table: least-stable decay rate of every case, as CSV and Markdown."""
-    input:
-        **S3_CASES,
-    output:
-        csv=S3_STABILITY["csv"],
-        md=S3_STABILITY["md"],
-    params:
-        function="rotorabs.studies.s3.stability_table",
-        kwargs={},
-        caption=S3_STABILITY["caption"],
-        solver=S3_SOLVER,
-    log:
-        "results/logs/s3_stability_table.log",
-    benchmark:
-        "results/benchmarks/s3_stability_table.tsv"
-    conda:
-        ENV
-    script:
-        "../scripts/write_table.py"
-
-
-rule s3_claims:
-    """S3 claims: every Chapter-3 number of the thesis against the S3 sweeps."""
+rule s3_tables:
+    """The S3 stability table and the S3 claims, as CSV and Markdown."""
     input:
         **S3_CASES,
         thesis_claims=THESIS_CLAIMS,
     output:
-        csv=REPORT_CLAIMS["S3"],
+        table_files(S3_TABLES),
     params:
-        function="rotorabs.studies.s3.claims",
-        kwargs={},
+        tables=S3_TABLES,
         solver=S3_SOLVER,
     log:
-        "results/logs/s3_claims.log",
+        "results/logs/s3_tables.log",
     benchmark:
-        "results/benchmarks/s3_claims.tsv"
+        "results/benchmarks/s3_tables.tsv"
     conda:
         ENV
     script:
-        "../scripts/write_table.py"
+        "../scripts/write_tables.py"
 
 
-S3_TARGETS = [*S3_DATA.values(), *rules.s3_stability_table.output, REPORT_CLAIMS["S3"], *study_figure_dirs("s3")]
+S3_TARGETS = [*S3_DATA.values(), *table_files(S3_TABLES), *study_figure_dirs("s3")]

@@ -5,9 +5,13 @@ S4_DATA = {"comparison": "results/s4/s4_comparison.nc", "sensitivity": "results/
 figure_families("s4", lambda family: family, lambda family: {"comparison": S4_DATA["comparison"]},
                 {k: v for k, v in S4.items() if k != "figures"})
 REPORT_CLAIMS["S4"] = "results/tables/claims_s4.csv"
-S4_SENSITIVITY = report_table("s4_sensitivity", "s4_sensitivity",
-                              "S4: chordwise maxima (and the radial one) vs the unstated hinge offset e and damper "
-                              "offset c_a", S4_DATA["sensitivity"])
+S4_TABLES = [
+    report_table("s4_sensitivity", "s4_sensitivity", "S4: chordwise maxima (and the radial one) vs the unstated "
+                 "hinge offset e and damper offset c_a", S4_DATA["sensitivity"],
+                 "rotorabs.studies.s4.sensitivity_frame", sensitivity="sensitivity"),
+    table("rotorabs.studies.s4.claims", REPORT_CLAIMS["S4"], comparison_ds="comparison",
+          sensitivity_ds="sensitivity", thesis_claims="thesis_claims"),
+]
 
 
 rule s4_comparison:
@@ -48,48 +52,24 @@ rule s4_sensitivity:
         "../scripts/compute_dataset.py"
 
 
-rule s4_sensitivity_files:
-    """The S4 sensitivity table as CSV and Markdown."""
+rule s4_tables:
+    """The S4 sensitivity table and the S4 claims, as CSV and Markdown."""
     input:
-        sensitivity=S4_DATA["sensitivity"],
-    output:
-        csv=S4_SENSITIVITY["csv"],
-        md=S4_SENSITIVITY["md"],
-    params:
-        function="rotorabs.studies.s4.sensitivity_frame",
-        kwargs={},
-        caption=S4_SENSITIVITY["caption"],
-        solver=S4_SOLVER,
-    log:
-        "results/logs/s4_sensitivity_files.log",
-    benchmark:
-        "results/benchmarks/s4_sensitivity_files.tsv"
-    conda:
-        ENV
-    script:
-        "../scripts/write_table.py"
-
-
-rule s4_claims:
-    """S4 claims: every Chapter-4 number of the thesis against the S4 datasets."""
-    input:
-        comparison_ds=S4_DATA["comparison"],
-        sensitivity_ds=S4_DATA["sensitivity"],
+        **S4_DATA,
         thesis_claims=THESIS_CLAIMS,
     output:
-        csv=REPORT_CLAIMS["S4"],
+        table_files(S4_TABLES),
     params:
-        function="rotorabs.studies.s4.claims",
-        kwargs={},
+        tables=S4_TABLES,
         solver=S4_SOLVER,
     log:
-        "results/logs/s4_claims.log",
+        "results/logs/s4_tables.log",
     benchmark:
-        "results/benchmarks/s4_claims.tsv"
+        "results/benchmarks/s4_tables.tsv"
     conda:
         ENV
     script:
-        "../scripts/write_table.py"
+        "../scripts/write_tables.py"
 
 
-S4_TARGETS = [*S4_DATA.values(), *rules.s4_sensitivity_files.output, REPORT_CLAIMS["S4"], *study_figure_dirs("s4")]
+S4_TARGETS = [*S4_DATA.values(), *table_files(S4_TABLES), *study_figure_dirs("s4")]

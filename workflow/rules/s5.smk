@@ -6,16 +6,20 @@ S5_DATA = {k: f"results/s5/s5_{k}.nc" for k in ("table_5-5", "table_5-3_elastic"
                                                  "root_offset")}
 RIGID_TABLE_5_3 = S2_DATA["table_5-3"]
 REPORT_CLAIMS["S5"] = "results/tables/claims_s5.csv"
-S5_TABLES = {
-    "5-5": report_table("5-5", "table_5-5", "Table 5-5: HART I natural frequencies (Hz), thesis, RCAS and computed",
-                        S5_DATA["table_5-5"]),
-    "5-3": report_table("5-3", "table_5-3_elastic", "Table 5-3: lag-mode damping (% critical), elastic and rigid "
-                        "blades", f"{S5_DATA['table_5-3_elastic']}, {RIGID_TABLE_5_3}"),
-    "5-6": report_table("5-6", "table_5-6", "Table 5-6: HART I lag-mode damping (% critical), elastic and rigid",
-                        S5_DATA["table_5-6"]),
-    "root_offset": report_table("s5_root_offset", "s5_root_offset", "BO-105-type blade: first lag frequency and "
-                                "Table 5-3 elastic damping vs structural root", S5_DATA["root_offset"]),
-}
+S5_TABLES = [  # written by rule s5_tables (s5_response.smk) with the part-2 tables and the S5 claims
+    report_table("5-5", "table_5-5", "Table 5-5: HART I natural frequencies (Hz), thesis, RCAS and computed",
+                 S5_DATA["table_5-5"], "rotorabs.studies.s5_modes.table_5_5_frame", table_5_5="table_5_5",
+                 thesis_claims="thesis_claims"),
+    report_table("5-3", "table_5-3_elastic", "Table 5-3: lag-mode damping (% critical), elastic and rigid blades",
+                 f"{S5_DATA['table_5-3_elastic']}, {RIGID_TABLE_5_3}", "rotorabs.studies.s5_modes.table_5_3_elastic_frame",
+                 elastic="table_5_3_elastic", rigid="rigid", thesis_claims="thesis_claims"),
+    report_table("5-6", "table_5-6", "Table 5-6: HART I lag-mode damping (% critical), elastic and rigid",
+                 S5_DATA["table_5-6"], "rotorabs.studies.s5_modes.table_5_6_frame", table_5_6="table_5_6",
+                 thesis_claims="thesis_claims"),
+    report_table("s5_root_offset", "s5_root_offset", "BO-105-type blade: first lag frequency and Table 5-3 elastic "
+                 "damping vs structural root", S5_DATA["root_offset"], "rotorabs.studies.s5_modes.root_offset_frame",
+                 sensitivity="root_offset", thesis_claims="thesis_claims"),
+]
 
 
 rule s5_table_5_5:
@@ -126,97 +130,4 @@ rule s5_root_offset:
         "../scripts/compute_dataset.py"
 
 
-rule s5_table_5_5_files:
-    """Table 5-5 as CSV and Markdown."""
-    input:
-        table_5_5=S5_DATA["table_5-5"],
-        thesis_claims=THESIS_CLAIMS,
-    output:
-        csv=S5_TABLES["5-5"]["csv"],
-        md=S5_TABLES["5-5"]["md"],
-    params:
-        function="rotorabs.studies.s5_modes.table_5_5_frame",
-        kwargs={},
-        caption=S5_TABLES["5-5"]["caption"],
-        solver=S5_SOLVER,
-    log:
-        "results/logs/s5_table_5_5_files.log",
-    benchmark:
-        "results/benchmarks/s5_table_5_5_files.tsv"
-    conda:
-        ENV
-    script:
-        "../scripts/write_table.py"
-
-
-rule s5_table_5_3_elastic_files:
-    """Table 5-3 (elastic and rigid columns) as CSV and Markdown."""
-    input:
-        elastic=S5_DATA["table_5-3_elastic"],
-        rigid=RIGID_TABLE_5_3,
-        thesis_claims=THESIS_CLAIMS,
-    output:
-        csv=S5_TABLES["5-3"]["csv"],
-        md=S5_TABLES["5-3"]["md"],
-    params:
-        function="rotorabs.studies.s5_modes.table_5_3_elastic_frame",
-        kwargs={},
-        caption=S5_TABLES["5-3"]["caption"],
-        solver=S5_SOLVER,
-    log:
-        "results/logs/s5_table_5_3_elastic_files.log",
-    benchmark:
-        "results/benchmarks/s5_table_5_3_elastic_files.tsv"
-    conda:
-        ENV
-    script:
-        "../scripts/write_table.py"
-
-
-rule s5_table_5_6_files:
-    """Table 5-6 as CSV and Markdown."""
-    input:
-        table_5_6=S5_DATA["table_5-6"],
-        thesis_claims=THESIS_CLAIMS,
-    output:
-        csv=S5_TABLES["5-6"]["csv"],
-        md=S5_TABLES["5-6"]["md"],
-    params:
-        function="rotorabs.studies.s5_modes.table_5_6_frame",
-        kwargs={},
-        caption=S5_TABLES["5-6"]["caption"],
-        solver=S5_SOLVER,
-    log:
-        "results/logs/s5_table_5_6_files.log",
-    benchmark:
-        "results/benchmarks/s5_table_5_6_files.tsv"
-    conda:
-        ENV
-    script:
-        "../scripts/write_table.py"
-
-
-rule s5_root_offset_files:
-    """The structural-root sensitivity table as CSV and Markdown."""
-    input:
-        sensitivity=S5_DATA["root_offset"],
-        thesis_claims=THESIS_CLAIMS,
-    output:
-        csv=S5_TABLES["root_offset"]["csv"],
-        md=S5_TABLES["root_offset"]["md"],
-    params:
-        function="rotorabs.studies.s5_modes.root_offset_frame",
-        kwargs={},
-        caption=S5_TABLES["root_offset"]["caption"],
-        solver=S5_SOLVER,
-    log:
-        "results/logs/s5_root_offset_files.log",
-    benchmark:
-        "results/benchmarks/s5_root_offset_files.tsv"
-    conda:
-        ENV
-    script:
-        "../scripts/write_table.py"
-
-
-S5_TARGETS = [*S5_DATA.values(), *(f for t in S5_TABLES.values() for f in (t["csv"], t["md"]))]
+S5_TARGETS = [*S5_DATA.values()]

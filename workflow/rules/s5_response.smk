@@ -15,14 +15,20 @@ S5R_SWEEPS = {k: S5R_DATA[k] for k in ("bo105_sweep", "hart1_sweep")}
 S5_FIGURE_DATA = {"s5_modes": {"fig_5_5": S5_DATA["fig_5-5"]}, "sd_frf": {"waterbed": S5R_DATA["waterbed"]}}
 figure_families("s5", lambda family: drawing_module(family, ("s5_root", "s5_spanwise", "s5_hub")),
                 lambda family: S5_FIGURE_DATA.get(family, S5R_SWEEPS), {"fig_5_5": S5["fig_5_5"], "response": S5R})
-S5R_TABLES = {
-    "5-2": report_table("5-2", "table_5-2", "Table 5-2: baseline BO-105-type trim at mu = 0.35",
-                        S5R_DATA["bo105_trim"]),
-    "5-4": report_table("5-4", "table_5-4", "Table 5-4: baseline HART I trim at mu = 0.35", S5R_DATA["hart1_trim"]),
-    "percentages": report_table("s5_percentages", "s5_percentages", "Section 5.8: the chapter's percentages "
-                                "(changes of responses and loads against the baseline)",
-                                f"{S5R_DATA['bo105_sweep']}, {S5R_DATA['hart1_sweep']}"),
-}
+S5_TABLES += [
+    report_table("5-2", "table_5-2", "Table 5-2: baseline BO-105-type trim at mu = 0.35", S5R_DATA["bo105_trim"],
+                 "rotorabs.studies.s5_response.table_5_2_frame", trim="bo105_trim", thesis_claims="thesis_claims"),
+    report_table("5-4", "table_5-4", "Table 5-4: baseline HART I trim at mu = 0.35", S5R_DATA["hart1_trim"],
+                 "rotorabs.studies.s5_response.table_5_4_frame", trim="hart1_trim", thesis_claims="thesis_claims"),
+    report_table("s5_percentages", "s5_percentages", "Section 5.8: the chapter's percentages (changes of responses "
+                 "and loads against the baseline)", f"{S5R_DATA['bo105_sweep']}, {S5R_DATA['hart1_sweep']}",
+                 "rotorabs.studies.s5_response.percentages_frame", bo105_sweep="bo105_sweep",
+                 hart1_sweep="hart1_sweep"),
+    table("rotorabs.studies.s5_claims.claims", REPORT_CLAIMS["S5"], table_5_5="table_5_5",
+          table_5_3_elastic="table_5_3_elastic", table_5_6="table_5_6", bo105_trim="bo105_trim",
+          bo105_sweep="bo105_sweep", hart1_trim="hart1_trim", hart1_sweep="hart1_sweep",
+          thesis_claims="thesis_claims"),
+]
 
 
 rule s5_bo105_trim:
@@ -134,97 +140,29 @@ rule sd_waterbed:
         "../scripts/compute_dataset.py"
 
 
-rule s5_table_5_2_files:
-    """Table 5-2 (BO-105-type trim) as CSV and Markdown."""
-    input:
-        trim=S5R_DATA["bo105_trim"],
-        thesis_claims=THESIS_CLAIMS,
-    output:
-        csv=S5R_TABLES["5-2"]["csv"],
-        md=S5R_TABLES["5-2"]["md"],
-    params:
-        function="rotorabs.studies.s5_response.table_5_2_frame",
-        kwargs={},
-        caption=S5R_TABLES["5-2"]["caption"],
-        solver=S5R_SOLVER,
-    log:
-        "results/logs/s5_table_5_2_files.log",
-    benchmark:
-        "results/benchmarks/s5_table_5_2_files.tsv"
-    conda:
-        ENV
-    script:
-        "../scripts/write_table.py"
-
-
-rule s5_table_5_4_files:
-    """Table 5-4 (HART I trim) as CSV and Markdown."""
-    input:
-        trim=S5R_DATA["hart1_trim"],
-        thesis_claims=THESIS_CLAIMS,
-    output:
-        csv=S5R_TABLES["5-4"]["csv"],
-        md=S5R_TABLES["5-4"]["md"],
-    params:
-        function="rotorabs.studies.s5_response.table_5_4_frame",
-        kwargs={},
-        caption=S5R_TABLES["5-4"]["caption"],
-        solver=S5R_SOLVER,
-    log:
-        "results/logs/s5_table_5_4_files.log",
-    benchmark:
-        "results/benchmarks/s5_table_5_4_files.tsv"
-    conda:
-        ENV
-    script:
-        "../scripts/write_table.py"
-
-
-rule s5_percentages_files:
-    """The percentages of Section 5.8 (responses and loads against the baseline) as CSV and Markdown."""
-    input:
-        **S5R_SWEEPS,
-    output:
-        csv=S5R_TABLES["percentages"]["csv"],
-        md=S5R_TABLES["percentages"]["md"],
-    params:
-        function="rotorabs.studies.s5_response.percentages_frame",
-        kwargs={},
-        caption=S5R_TABLES["percentages"]["caption"],
-        solver=S5R_SOLVER,
-    log:
-        "results/logs/s5_percentages_files.log",
-    benchmark:
-        "results/benchmarks/s5_percentages_files.tsv"
-    conda:
-        ENV
-    script:
-        "../scripts/write_table.py"
-
-
-rule s5_claims:
-    """S5 claims: every Chapter-5 number of the thesis against the S5 datasets."""
+rule s5_tables:
+    """Tables 5-2 ... 5-6, the structural-root and percentages tables and the S5 claims, as CSV and Markdown."""
     input:
         table_5_5=S5_DATA["table_5-5"],
         table_5_3_elastic=S5_DATA["table_5-3_elastic"],
         table_5_6=S5_DATA["table_5-6"],
-        **{k: S5R_DATA[k] for k in ("bo105_trim", "bo105_sweep", "hart1_trim", "hart1_sweep")},
+        root_offset=S5_DATA["root_offset"],
+        rigid=RIGID_TABLE_5_3,
+        **{k: S5R_DATA[k] for k in ("bo105_trim", "hart1_trim", "bo105_sweep", "hart1_sweep")},
         thesis_claims=THESIS_CLAIMS,
     output:
-        csv=REPORT_CLAIMS["S5"],
+        table_files(S5_TABLES),
     params:
-        function="rotorabs.studies.s5_claims.claims",
-        kwargs={},
-        solver=solver("rotorabs.studies.s5_claims"),
+        tables=S5_TABLES,
+        solver=solver("rotorabs.studies.s5_modes", "rotorabs.studies.s5_response", "rotorabs.studies.s5_claims"),
     log:
-        "results/logs/s5_claims.log",
+        "results/logs/s5_tables.log",
     benchmark:
-        "results/benchmarks/s5_claims.tsv"
+        "results/benchmarks/s5_tables.tsv"
     conda:
         ENV
     script:
-        "../scripts/write_table.py"
+        "../scripts/write_tables.py"
 
 
-S5_TARGETS += [*S5R_DATA.values(), *(f for t in S5R_TABLES.values() for f in (t["csv"], t["md"])),
-               REPORT_CLAIMS["S5"], *study_figure_dirs("s5")]
+S5_TARGETS += [*S5R_DATA.values(), *table_files(S5_TABLES), *study_figure_dirs("s5")]

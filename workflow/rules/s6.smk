@@ -5,6 +5,8 @@ S6_SOLVER = solver("rotorabs.studies.s6")
 S6_DATA = {k: f"results/s6/s6_{k}.nc" for k in ("fluid_elastic", "nonlinear_spring", "euler_spring")}
 figure_families("s6", lambda family: family, lambda family: {family.removeprefix("s6_"): S6_DATA[family.removeprefix("s6_")]}, S6)
 REPORT_CLAIMS["S6"] = "results/tables/claims_s6.csv"
+S6_TABLES = [table("rotorabs.studies.s6.claims", REPORT_CLAIMS["S6"], kwargs=S6["fluid_elastic_limits"],
+                   fluid="fluid_elastic", nonlinear="nonlinear_spring", thesis_claims="thesis_claims")]
 
 
 rule s6_fluid_elastic:
@@ -68,26 +70,25 @@ rule s6_euler_spring:
         "../scripts/compute_dataset.py"
 
 
-rule s6_claims:
-    """S6 claims: every Chapter-6 number of the thesis against the S6 datasets."""
+rule s6_tables:
+    """The S6 claims: every Chapter-6 number of the thesis against the S6 datasets."""
     input:
-        fluid=S6_DATA["fluid_elastic"],
-        nonlinear=S6_DATA["nonlinear_spring"],
+        fluid_elastic=S6_DATA["fluid_elastic"],
+        nonlinear_spring=S6_DATA["nonlinear_spring"],
         thesis_claims=THESIS_CLAIMS,
     output:
-        csv=REPORT_CLAIMS["S6"],
+        table_files(S6_TABLES),
     params:
-        function="rotorabs.studies.s6.claims",
-        kwargs=plain(S6["fluid_elastic_limits"]),
+        tables=S6_TABLES,
         solver=S6_SOLVER,
     log:
-        "results/logs/s6_claims.log",
+        "results/logs/s6_tables.log",
     benchmark:
-        "results/benchmarks/s6_claims.tsv"
+        "results/benchmarks/s6_tables.tsv"
     conda:
         ENV
     script:
-        "../scripts/write_table.py"
+        "../scripts/write_tables.py"
 
 
-S6_TARGETS = [*S6_DATA.values(), REPORT_CLAIMS["S6"], *study_figure_dirs("s6")]
+S6_TARGETS = [*S6_DATA.values(), *table_files(S6_TABLES), *study_figure_dirs("s6")]

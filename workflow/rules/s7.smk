@@ -4,6 +4,8 @@ S7_SOLVER = solver("rotorabs.studies.s7")
 S7_DATA = {k: f"results/s7/s7_{k}.nc" for k in ("energy", "power_map")}
 figure_families("s7", lambda family: family, lambda family: S7_DATA, S7)
 REPORT_CLAIMS["S7"] = "results/tables/claims_s7.csv"
+S7_TABLES = [table("rotorabs.studies.s7.claims", REPORT_CLAIMS["S7"], energy_ds="energy",
+                   thesis_claims="thesis_claims")]
 
 
 rule s7_energy:
@@ -48,25 +50,24 @@ rule s7_power_map:
         "../scripts/compute_dataset.py"
 
 
-rule s7_claims:
-    """S7 claims: the Chapter-7 energy and power against the S7 energy dataset."""
+rule s7_tables:
+    """The S7 claims: the Chapter-7 energy and power against the S7 energy dataset."""
     input:
-        energy_ds=S7_DATA["energy"],
+        energy=S7_DATA["energy"],
         thesis_claims=THESIS_CLAIMS,
     output:
-        csv=REPORT_CLAIMS["S7"],
+        table_files(S7_TABLES),
     params:
-        function="rotorabs.studies.s7.claims",
-        kwargs={},
+        tables=S7_TABLES,
         solver=S7_SOLVER,
     log:
-        "results/logs/s7_claims.log",
+        "results/logs/s7_tables.log",
     benchmark:
-        "results/benchmarks/s7_claims.tsv"
+        "results/benchmarks/s7_tables.tsv"
     conda:
         ENV
     script:
-        "../scripts/write_table.py"
+        "../scripts/write_tables.py"
 
 
-S7_TARGETS = [*S7_DATA.values(), REPORT_CLAIMS["S7"], *study_figure_dirs("s7")]
+S7_TARGETS = [*S7_DATA.values(), *table_files(S7_TABLES), *study_figure_dirs("s7")]

@@ -7,7 +7,12 @@ SE_FIGURE_DATA = {"se_comparison": {"comparison": SE_DATA["comparison"]},
                   "se_response": {"response": SE_DATA["response"]}}
 figure_families("se", lambda family: family, SE_FIGURE_DATA.get, {k: SE[k] for k in ("response", "comparison")})
 REPORT_CLAIMS["SE"] = "results/tables/claims_se.csv"
-SE_TABLE_E_1 = report_table("E-1", "table_E-1", "Table E-1: HART I lag-only lag frequencies (Hz)", SE_DATA["table_e_1"])
+SE_TABLES = [
+    report_table("E-1", "table_E-1", "Table E-1: HART I lag-only lag frequencies (Hz)", SE_DATA["table_e_1"],
+                 "rotorabs.studies.s5_modes.table_e_1_frame", table_e_1="table_e_1", thesis_claims="thesis_claims"),
+    table("rotorabs.studies.se.claims", REPORT_CLAIMS["SE"], response_ds="response", table_e_1="table_e_1",
+          thesis_claims="thesis_claims"),
+]
 
 
 rule se_table_e_1:
@@ -74,50 +79,25 @@ rule se_comparison:
         "../scripts/compute_dataset.py"
 
 
-rule se_table_e_1_files:
-    """Table E-1 as CSV and Markdown."""
+rule se_tables:
+    """Table E-1 and the SE claims, as CSV and Markdown."""
     input:
         table_e_1=SE_DATA["table_e_1"],
+        response=SE_DATA["response"],
         thesis_claims=THESIS_CLAIMS,
     output:
-        csv=SE_TABLE_E_1["csv"],
-        md=SE_TABLE_E_1["md"],
+        table_files(SE_TABLES),
     params:
-        function="rotorabs.studies.s5_modes.table_e_1_frame",
-        kwargs={},
-        caption=SE_TABLE_E_1["caption"],
-        solver=S5_SOLVER,
+        tables=SE_TABLES,
+        solver=solver("rotorabs.studies.s5_modes", "rotorabs.studies.se"),
     log:
-        "results/logs/se_table_e_1_files.log",
+        "results/logs/se_tables.log",
     benchmark:
-        "results/benchmarks/se_table_e_1_files.tsv"
+        "results/benchmarks/se_tables.tsv"
     conda:
         ENV
     script:
-        "../scripts/write_table.py"
+        "../scripts/write_tables.py"
 
 
-rule se_claims:
-    """SE claims: every Appendix-E number of the thesis against the SE datasets."""
-    input:
-        response_ds=SE_DATA["response"],
-        table_e_1=SE_DATA["table_e_1"],
-        thesis_claims=THESIS_CLAIMS,
-    output:
-        csv=REPORT_CLAIMS["SE"],
-    params:
-        function="rotorabs.studies.se.claims",
-        kwargs={},
-        solver=SE_SOLVER,
-    log:
-        "results/logs/se_claims.log",
-    benchmark:
-        "results/benchmarks/se_claims.tsv"
-    conda:
-        ENV
-    script:
-        "../scripts/write_table.py"
-
-
-SE_TARGETS = [*SE_DATA.values(), SE_TABLE_E_1["csv"], SE_TABLE_E_1["md"], REPORT_CLAIMS["SE"],
-              *study_figure_dirs("se")]
+SE_TARGETS = [*SE_DATA.values(), *table_files(SE_TABLES), *study_figure_dirs("se")]

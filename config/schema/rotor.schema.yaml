@@ -1,5 +1,5 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
-title: rotorabs rotor data file (config/rotors/*.yaml)
+title: rotorabs rotor data file (rotorabs/rotors/*.yaml, or a user's file named under rotors in the config)
 description: Every value carries its units and its source.
 type: object
 required: [name, parameters]

@@ -10,7 +10,7 @@ modal frequencies ``Im(s) Omega / (2 pi)`` in Hz, decay rates ``-Re(s) Omega`` i
 
 Rotor data
 ----------
-``rotor`` is the plain dict of a rotor file (``config/rotors/*.yaml``: either the whole
+``rotor`` is the plain dict of a rotor file (``rotorabs/rotors/*.yaml`` or a user's: either the whole
 file with its ``parameters`` block or a ``{name: value}`` dict), SI units as in the file.
 Derived quantities (:func:`rotor_parameters`):
 

@@ -74,12 +74,12 @@ def import_seconds(statement, repeat=3):
 
 
 REFERENCE = ("import numpy as np; a = np.random.default_rng(0).random((400, 400)); "
-             "[np.linalg.eigvals(a) for _ in range(8)]")
+             "[np.linalg.eigvals(a) for _ in range(8)]; sum(i * i for i in range(2_000_000))")
 
 
 def reference_seconds(repeat=3):
-    """Best-of-``repeat`` wall time of a fixed numpy workload in a fresh interpreter: how fast this
-    machine is right now (a shared 2-core machine varies by tens of percent between runs)."""
+    """Best-of-``repeat`` wall time of a fixed workload (numpy and plain Python, like a job) in a fresh
+    interpreter: how fast this machine is right now (a shared 2-core machine varies by tens of percent between runs)."""
     times = []
     for _ in range(repeat):
         t0 = time.perf_counter()
@@ -157,7 +157,7 @@ def main():
     c_max, f_max = max(compute_start.values()), max(figure_start.values())
 
     print(f"DAG: {jobs} jobs, planned in {t_plan:.2f} s; {n_files} files written")
-    print(f"machine speed: reference numpy workload {speed_before:.2f} s before, {speed_after:.2f} s after the runs")
+    print(f"machine speed: reference workload {speed_before:.2f} s before, {speed_after:.2f} s after the runs")
     print()
     print("| measurement | result | target |")
     print("|---|---|---|")

@@ -266,3 +266,24 @@ def test_editing_a_rotor_file_reruns_the_studies_that_read_it(checkout, tmp_path
     assert {"s3_sweep", "s3_baseline", "s3_sensitivity"} <= set(after) - set(before)
     assert "report" in after
     assert not {"s2_modal", "s5_table_5_5", "s6_nonlinear_spring"} & (set(after) - set(before))
+
+
+def test_default_figure_families_draw_every_figure_once():
+    """The families of config/config.yaml cover every figure of the figure modules exactly once, each
+    family's numbers drawn by its module (the family name, or the module its name extends)."""
+    import importlib
+    import pkgutil
+
+    import rotorabs.figures
+
+    cfg = yaml.safe_load((REPO / "config/config.yaml").read_text())
+    modules = {m.name: importlib.import_module(f"rotorabs.figures.{m.name}")
+               for m in pkgutil.iter_modules(rotorabs.figures.__path__)}
+    drawn = {name: set(m.FIGURES) for name, m in modules.items() if hasattr(m, "FIGURES")}
+    listed = []
+    for study in ("s2", "s3", "s4", "s5", "se", "s6", "s7"):
+        for family, numbers in cfg[study]["figures"].items():
+            module = family if family in drawn else next(m for m in drawn if family.startswith(f"{m}_"))
+            assert set(numbers) <= drawn[module], family
+            listed += numbers
+    assert len(listed) == len(set(listed)) == sum(len(v) for v in drawn.values()) == 207

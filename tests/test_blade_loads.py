@@ -7,6 +7,7 @@ import pytest
 from rotorabs import rotors
 from rotorabs.models.blade import absorber, aero, beam, inflow, loads, modes
 from rotorabs.models.blade import harmonic_balance as hb
+from rotorabs.models.blade.aero import _interpolation as aero_interpolation
 
 ROTOR = rotors.load("bo105")
 DATA = rotors.blade_section(ROTOR)
@@ -53,17 +54,41 @@ def test_root_shears_agree_with_reaction_method(case):
 
 def test_root_moments_agree_with_reaction_method(case):
     """Exact with the radial loads the structural model carries (centrifugal tension); the
-    full force summation adds second-order radial loads (Coriolis, drag, tilted lift)."""
+    full force summation adds second-order radial loads (Coriolis, drag, tilted lift, the
+    absorber's dynamic radial force) df_u times their lateral arms. Second method for that
+    difference: with dS_u(x) = int_x^1 df_u (+ the absorber's dF_a inboard of it) the radial
+    shear difference, integration by parts (v - v0 = 0 at the root, dS_u = 0 at the tip) gives
+
+        dM_lag(0) = -int_0^1 (v - v0) df_u - (v_a - v0) dF_a = -int_0^1 v' dS_u dxi,
+
+    and the same with w' for the flap moment: Gauss quadrature of the shear distribution times the
+    slope, on the pieces between the nodes and the cut-out (where dS_u has a kink), to round-off."""
     system, a, res = case
     rr = loads.root_reaction(system, a, res, CONTROLS, FLIGHT, PSI)
     cf = loads.force_summation(system, a, DATA.section, res, CONTROLS, FLIGHT, PSI,
                                static_offset=0.025, centrifugal_only=True)
     full = loads.force_summation(system, a, DATA.section, res, CONTROLS, FLIGHT, PSI, static_offset=0.025)
+    nodes = np.asarray(system.beam.nodes)
+    cuts = np.unique(np.append(nodes, PARAMS.root_cutout))
+    g, gw = np.polynomial.legendre.leggauss(10)
+    lo, hi = cuts[:-1, None], cuts[1:, None]
+    xq = (lo + 0.5 * (hi - lo) * (g + 1)).ravel()
+    wq = (0.5 * (hi - lo) * gw).ravel()
+    kw = dict(r=xq, static_offset=0.025)
+    dSu = (loads.force_summation(system, a, DATA.section, res, CONTROLS, FLIGHT, PSI, **kw).shear["u"]
+           - loads.force_summation(system, a, DATA.section, res, CONTROLS, FLIGHT, PSI, centrifugal_only=True,
+                                   **kw).shear["u"])  # (psi, stations)
+    el = np.clip(np.searchsorted(nodes, xq, side="right") - 1, 0, len(nodes) - 2)
+    N = aero_interpolation(system, xq, el)
+    q = res.physical(PSI)
     for k in ("lag", "flap"):
         ref = _coef(rr[k])
         assert np.allclose(_coef(cf.moment[k][:, 0]), ref, rtol=0, atol=1e-12)
-        diff = np.abs(_coef(full.moment[k][:, 0]) - ref).max()
-        assert 0 < diff < 0.15 * np.abs(ref).max()
+        diff = _coef(full.moment[k][:, 0]) - ref
+        slope = q @ N[(k, 1)].T  # (psi, stations)
+        by_parts = _coef(-(slope * dSu) @ wq)
+        assert np.abs(diff).max() > 1e-6 * np.abs(ref).max()  # the second-order loads are really there
+        assert np.allclose(diff, by_parts, rtol=0, atol=1e-9 * np.abs(diff).max()), k
 
 
 def _three_methods(system, a, res):

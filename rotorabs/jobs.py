@@ -16,6 +16,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import xarray as xr
 
 from rotorabs.datasets import finalize, open_dataset, write_netcdf, write_text
 
@@ -45,16 +46,11 @@ def load_inputs(inputs: dict) -> dict:
     return {k: open_dataset(p) if Path(p).suffix == ".nc" else str(p) for k, p in inputs.items()}
 
 
-def input_fingerprints(inputs: dict) -> dict:
-    """What identifies each input in a dataset's provenance: an input dataset's own ``config_hash``,
-    the SHA-256 of any other file (a rotor file, the claims table)."""
-    out = {}
-    for key, path in sorted(inputs.items()):
-        if Path(path).suffix == ".nc":
-            out[key] = open_dataset(path).attrs.get("config_hash", "")
-        else:
-            out[key] = hashlib.sha256(Path(path).read_bytes()).hexdigest()
-    return out
+def input_fingerprints(loaded: dict) -> dict:
+    """What identifies each input (as :func:`load_inputs` returns them) in a dataset's provenance: an
+    input dataset's own ``config_hash``, the SHA-256 of any other file (a rotor file, the claims table)."""
+    return {key: value.attrs.get("config_hash", "") if isinstance(value, xr.Dataset)
+            else hashlib.sha256(Path(value).read_bytes()).hexdigest() for key, value in sorted(loaded.items())}
 
 
 def start_log(log_path) -> logging.Logger:
@@ -77,18 +73,12 @@ def compute_dataset(function: str, kwargs: dict, inputs: dict, output, *, title:
     (``results/<study>/<name>.nc``; the study is the parent folder's name). The dataset's
     ``config_hash`` covers the function, its parameters, the solver source and every input."""
     log = logging.getLogger("rotorabs.job")
-    call = {**expand_ranges(kwargs), **load_inputs(inputs)}
+    loaded = load_inputs(inputs)
+    provenance = {"function": function, "kwargs": kwargs, "solver": solver, "inputs": input_fingerprints(loaded)}
     log.info("calling %s", function)
-    ds = resolve(function)(**call)
-    provenance = {"function": function, "kwargs": kwargs, "solver": solver, "inputs": input_fingerprints(inputs)}
+    ds = resolve(function)(**expand_ranges(kwargs), **loaded)
     write_netcdf(finalize(ds, title=title, study=Path(output).parent.name, config=provenance), output)
     log.info("wrote %s (%s)", output, dict(ds.sizes))
-
-
-def write_table(function: str, inputs: dict, csv, md=None, caption: str = "", kwargs=None):
-    """Call ``function(**inputs, **kwargs)`` returning a DataFrame; write it as CSV (and Markdown)."""
-    frame = resolve(function)(**load_inputs(inputs), **(kwargs or {}))
-    write_frame(frame, csv, md, caption)
 
 
 def write_frame(frame, csv, md=None, caption: str = ""):
@@ -101,7 +91,7 @@ def write_frame(frame, csv, md=None, caption: str = ""):
 
 
 def write_tables(tables: list, inputs: dict):
-    """Several tables in one job: each entry ``{function, args, kwargs, csv, md, caption}`` calls
+    """The tables of one job: each entry ``{function, args, kwargs, csv, md, caption}`` calls
     ``function`` with ``args`` (parameter -> the name of one of ``inputs``) and ``kwargs``; every input
     is loaded once."""
     loaded = load_inputs(inputs)

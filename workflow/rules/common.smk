@@ -11,7 +11,7 @@ import yaml
 
 REPO = Path(workflow.basedir)  # the directory of the Snakefile: the repository
 sys.path.insert(0, str(REPO))
-from rotorabs.provenance import solver_hash  # noqa: E402
+from rotorabs.provenance import solver_hash as solver  # noqa: E402  (a job's code hash: a change reruns it)
 from rotorabs.signatures import check_call  # noqa: E402
 
 
@@ -108,12 +108,6 @@ def plain(value):
     return value
 
 
-def solver(*modules):
-    """Hash of the source of ``modules`` and every rotorabs module they import: a change to the code a
-    job runs reruns the job (and nothing else)."""
-    return solver_hash(*modules)
-
-
 # ---------------------------------------------------------------- figures
 # A figure family is the set of thesis figures one job draws: FIGURE_FAMILIES[family] = the module
 # rotorabs.figures.<module> that draws them and the datasets it reads ({key: path}); the figure
@@ -124,21 +118,22 @@ FIGURE_FORMATS = config["figure_files"]["formats"]
 FIGURE_DPI = config["figure_files"]["dpi"]
 
 
-def figure_families(study, module_of, datasets_of, context):
-    """Register the figure families of ``study`` (config[study]["figures"]): ``module_of(family)`` is
-    the drawing module's name, ``datasets_of(family)`` its datasets, ``context`` the parameters shown
-    beside the figures in the report. Families with no figures selected are skipped."""
-    for family, numbers in sorted(config[study]["figures"].items()):  # key order is not a change
-        if numbers:
-            FIGURE_FAMILIES[family] = {"study": study, "module": f"rotorabs.figures.{module_of(family)}",
-                                       "numbers": list(numbers), "inputs": datasets_of(family),
-                                       "context": plain({k: v for k, v in context.items() if k != "figures"})}
-
-
 def drawing_module(family, shared=()):
     """The module that draws ``family``: one of the ``shared`` modules whose name the family's
     extends (the five root-load views ``s5_root_*`` are drawn by ``s5_root``), else its own name."""
     return next((m for m in shared if family.startswith(f"{m}_")), family)
+
+
+def figure_families(study, datasets_of, context, shared_modules=()):
+    """Register the figure families of ``study`` (config[study]["figures"]): ``datasets_of(family)``
+    gives its datasets, ``context`` the parameters shown beside the figures in the report, the module
+    is :func:`drawing_module` of the family. Families with no figures selected are skipped."""
+    for family, numbers in sorted(config[study]["figures"].items()):  # key order is not a change
+        if numbers:
+            FIGURE_FAMILIES[family] = {"study": study,
+                                       "module": f"rotorabs.figures.{drawing_module(family, shared_modules)}",
+                                       "numbers": list(numbers), "inputs": datasets_of(family),
+                                       "context": plain({k: v for k, v in context.items() if k != "figures"})}
 
 
 def figure_dir(family):
@@ -151,12 +146,6 @@ def figure_png(family, number):
 
 def study_figure_dirs(study):
     return [figure_dir(f) for f, spec in FIGURE_FAMILIES.items() if spec["study"] == study]
-
-
-def family_constraint(study):
-    """Wildcard constraint matching exactly the figure families of ``study``."""
-    names = [f for f, spec in FIGURE_FAMILIES.items() if spec["study"] == study]
-    return "|".join(names) if names else "(?!)"
 
 
 def family_inputs(wildcards):

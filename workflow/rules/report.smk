@@ -6,6 +6,8 @@ REPORT_DATASETS = {  # the datasets the report's inconsistency section reads its
     "s3_baseline": S3_DATA["baseline"],
     "s5_table_5-5": S5_DATA["table_5-5"],
 }
+SCORECARD_TABLES = [table("rotorabs.report.scorecard_frame", REPORT_TARGETS[1], thesis_claims="thesis_claims",
+                          **{study: study for study in REPORT_CLAIMS})]
 REPORT_FIGURES = [
     {"number": n, "module": spec["module"], "png": figure_png(family, n), "family": family,
      "dataset": ", ".join(spec["inputs"].values()), "context": spec["context"]}
@@ -19,10 +21,9 @@ rule scorecard:
         **REPORT_CLAIMS,
         thesis_claims=THESIS_CLAIMS,
     output:
-        csv=REPORT_TARGETS[1],
+        table_files(SCORECARD_TABLES),
     params:
-        function="rotorabs.report.scorecard_frame",
-        kwargs={},
+        tables=SCORECARD_TABLES,
         solver=solver("rotorabs.report"),
     log:
         "results/logs/scorecard.log",
@@ -31,7 +32,7 @@ rule scorecard:
     conda:
         ENV
     script:
-        "../scripts/write_table.py"
+        "../scripts/write_tables.py"
 
 
 rule report:

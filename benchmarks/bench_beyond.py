@@ -6,6 +6,10 @@ Run as a script: ``python benchmarks/bench_beyond.py``.
   one RPM point at a time (30 points, scaled to 300).
 - Hammond (1974) rotor: the 300-point sweep of one case (one damper inoperative, 10-40 rad/s), batched
   against a point-by-point loop (30 points, scaled).
+The baseline is the same (current) code called point by point, so the ratio measures batching, not the
+Floquet machinery; to judge a change of the machinery, run this script with the old and the new code in
+the same session (the machine is shared: compare CPU times measured side by side). OpenBLAS threads count
+into the CPU time of small matrix products; ``OPENBLAS_NUM_THREADS=1`` makes the CPU times steadier.
 """
 
 import time

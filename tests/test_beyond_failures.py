@@ -107,6 +107,23 @@ def test_none_failure_matches_the_s3_sweep():
     assert np.all(ds["diverged"].values == 0)
 
 
+def test_a_grid_where_every_point_has_a_diverged_absorber():
+    """Every speed above the working absorbers' divergence: NaN and ``diverged`` (issue #14: no crash)."""
+    rpm = np.array([950.0, 1000.0])
+    assert gr.divergence_rpm(VALUES, 750.0) < rpm.min()  # the premise, from the tuning alone
+    ds = bf.failure_stability(rpm, failures=("spring_broken",))
+    assert np.all(np.isnan(ds["decay_rate"].values)) and np.all(ds["diverged"].values == 1)
+    # with a case that has no absorber to diverge, that case is analysed: the baseline rotor's modes
+    ds = bf.failure_stability(rpm, failures=("spring_broken", "no_absorbers"), tol=1e-7)
+    assert np.all(np.isnan(ds["decay_rate"].sel(failure="spring_broken").values))
+    assert np.all(ds["diverged"].sel(failure="no_absorbers").values == 0)
+    base = gr.sweep(VALUES, rpm)
+    rotor_modes = [base.mode(m) for m in gr.MODES if "absorber" not in m]
+    baseline = np.minimum(base.decay_rate[:, rotor_modes].min(axis=-1),
+                          _collective_decay(_params(rpm, alpha_m=0.0), rpm, [0, NB]))
+    np.testing.assert_allclose(ds["decay_rate"].sel(failure="no_absorbers").values, baseline, atol=2e-6)
+
+
 def test_floquet_equals_hill_for_failed_absorbers():
     rpm = np.array([500.0, 760.0])
     p = _params(rpm[:, None])

@@ -1,6 +1,7 @@
 """Floquet exponents against systems with known multipliers."""
 
 import numpy as np
+from scipy.linalg import expm
 
 from rotorabs import floquet
 
@@ -47,3 +48,51 @@ def test_rk4_convergence_order():
         mu = np.linalg.eigvals(floquet.monodromy(A, 2 * np.pi, n))
         errs.append(np.abs(np.sort_complex(mu) - np.sort_complex(ref)).max())
     assert errs[0] / errs[1] > 12  # fourth order: ~16
+
+
+def _oscillators(psi):
+    """Lower rows ``[-K, -C]`` of two coupled damped Mathieu oscillators, ``q'' + C q' + K(psi) q = 0``, (m, 2, 4)."""
+    c = np.cos(np.atleast_1d(psi))[:, None, None]
+    K = np.array([[1.3, 0.2], [0.2, 2.9]]) + 0.4 * c * np.array([[1.0, 0.3], [0.3, -0.5]])
+    C = np.broadcast_to(np.array([[0.05, 0.01], [0.0, 0.08]]), K.shape)
+    return -np.concatenate([K, C], axis=-1)
+
+
+def _full(rows):
+    n = rows.shape[-2]
+    A = np.zeros(rows.shape[:-2] + (2 * n, 2 * n))
+    A[..., :n, n:] = np.eye(n)
+    A[..., n:, :] = rows
+    return A
+
+
+def test_second_order_form_of_a_constant_system_is_expm():
+    # constant coefficients: the monodromy is expm(A P) exactly; the RK4 error at 512 steps is ~1e-8
+    rows = _oscillators(0.0)[0]
+    A = _full(rows)
+    for second_order, a in ((True, rows), (False, A)):
+        phi = floquet.fundamental_matrix(lambda psi, a=a: np.broadcast_to(a, psi.shape + a.shape), 2 * np.pi, 512, 8,
+                                         vectorised=True, second_order=second_order)
+        for j in range(9):
+            np.testing.assert_allclose(phi[j], expm(A * 2 * np.pi * j / 8), atol=5e-8)
+
+
+def test_second_order_form_equals_the_full_matrix_for_a_mathieu_system():
+    full = floquet.fundamental_matrix(lambda psi: _full(_oscillators(psi)), 2 * np.pi, 128, 4, vectorised=True)
+    half = floquet.fundamental_matrix(_oscillators, 2 * np.pi, 128, 4, vectorised=True, second_order=True)
+    np.testing.assert_allclose(half, full, rtol=0, atol=1e-12)
+    # the scalar (non-vectorised) path, as in floquet.monodromy
+    np.testing.assert_allclose(floquet.monodromy(lambda psi: _full(_oscillators(psi))[0], 2 * np.pi, 128), full[-1],
+                               rtol=0, atol=1e-12)
+
+
+def test_fundamental_pair_is_step_doubling_with_a_true_error_estimate():
+    coarse, fine = floquet.fundamental_pair(_oscillators, 2 * np.pi, 64, 8, vectorised=True, chunk=5,
+                                            second_order=True)
+    for n, phi in ((64, coarse), (128, fine)):
+        alone = floquet.fundamental_matrix(_oscillators, 2 * np.pi, n, 8, vectorised=True, second_order=True)
+        np.testing.assert_allclose(phi, alone, rtol=0, atol=1e-12)
+    exact = floquet.fundamental_matrix(_oscillators, 2 * np.pi, 4096, 8, vectorised=True, second_order=True)
+    better, error = floquet.richardson(coarse, fine)
+    assert np.abs(better - exact).max() < 0.1 * np.abs(fine - exact).max()
+    assert 0.5 < np.abs(fine - exact).max() / error.max() < 2.0

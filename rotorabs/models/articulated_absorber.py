@@ -181,12 +181,18 @@ def state_matrix(model: AbsorberRotor, rotor_speed, psi=0.0):
     Shape ``(..., 4 N_b + 4, 4 N_b + 4)``; ``M^-1`` by the arrow structure of the mass matrix
     (lag and absorber coordinates couple inertially only through the hub).
     """
-    M, C, K = _constant_speed(model, rotor_speed, psi)
-    n = M.shape[-1]
-    A = np.zeros(M.shape[:-2] + (2 * n, 2 * n))
+    rows = _state_rows(model, rotor_speed, psi)
+    n = rows.shape[-2]
+    A = np.zeros(rows.shape[:-2] + (2 * n, 2 * n))
     A[..., :n, n:] = np.eye(n)
-    A[..., n:, :] = -ar._solve_mass(M, np.concatenate([K, C], axis=-1), 2 * model.n_blades)
+    A[..., n:, :] = rows
     return A
+
+
+def _state_rows(model: AbsorberRotor, rotor_speed, psi=0.0):
+    """Lower rows ``-M^-1 [K, C]`` of :func:`state_matrix`, ``(..., 2 N_b + 2, 4 N_b + 4)``."""
+    M, C, K = _constant_speed(model, rotor_speed, psi)
+    return -ar._solve_mass(M, np.concatenate([K, C], axis=-1), 2 * model.n_blades)
 
 
 def multiblade(model: AbsorberRotor, rotor_speed, psi=0.0):
@@ -317,8 +323,9 @@ def floquet_exponents(model: AbsorberRotor, rotor_speed, step_rate: float = 0.05
         part, speed = flat.subset(index).expanded(), omega[index, None]
         n_samples = int(min(count, ar._power_of_two(4 * radius[steps[ok] == count].max() + 16)))
         chunk = int(np.clip(8192 // index.size, 16, 1024))
-        phi = floquet.fundamental_matrix(lambda psi, part=part, speed=speed: state_matrix(part, speed, psi),
-                                         2 * np.pi, int(count), n_samples, vectorised=True, chunk=chunk)
+        phi = floquet.fundamental_matrix(lambda psi, part=part, speed=speed: _state_rows(part, speed, psi),
+                                         2 * np.pi, int(count), n_samples, vectorised=True, chunk=chunk,
+                                         second_order=True)
         s, _, share = floquet.fixed_frame_exponents(phi, 2 * np.pi,
                                                     lambda psi: fixed_frame_transform(psi, model.n_blades))
         exponents[index], dominance[index] = s * omega[index, None], share

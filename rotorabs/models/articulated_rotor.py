@@ -249,17 +249,22 @@ class _SpeedSweep:
         self.rotors, self.which = rotor.subset(first).expanded(), which.reshape(-1)
         self.inverse_speed = (1 / np.asarray(rotor_speed, dtype=float))[:, None, None, None]
 
-    def __call__(self, psi):
+    def lower_rows(self, psi):
+        """Lower rows ``-M^-1 [K, C]`` of ``A`` at the azimuths ``psi`` (1-D, ``m``), ``(P, m, n, 2 n)``."""
         M, C0, K0 = second_order(self.rotors, 0.0, psi)
         _, C1, K1 = second_order(self.rotors, 1.0, psi)
         n = M.shape[-1]
         X = _solve_mass(M, np.concatenate([K0, K1 - K0, C0, C1 - C0], axis=-1), self.rotors.n_blades)[self.which]
         k0, k2, c0, c1 = (X[..., i * n:(i + 1) * n] for i in range(4))
         u = self.inverse_speed
-        A = np.zeros(X.shape[:-2] + (2 * n, 2 * n))
+        return -np.concatenate([k0 * u**2 + k2, c0 * u + c1], axis=-1)
+
+    def __call__(self, psi):
+        rows = self.lower_rows(psi)
+        n = rows.shape[-2]
+        A = np.zeros(rows.shape[:-2] + (2 * n, 2 * n))
         A[..., :n, n:] = np.eye(n)
-        A[..., n:, :n] = -(k0 * u**2 + k2)
-        A[..., n:, n:] = -(c0 * u + c1)
+        A[..., n:, :] = rows
         return A
 
 
@@ -306,8 +311,8 @@ def floquet_exponents(rotor: ArticulatedRotor, rotor_speed, step_rate: float = 0
         index = np.flatnonzero(steps == count)
         n_samples = int(min(count, _power_of_two(4 * radius[index].max() + 16)))
         chunk = int(np.clip(8192 // index.size, 16, 1024))  # ~8192 azimuth-points per block of steps
-        phi = floquet.fundamental_matrix(_SpeedSweep(flat.subset(index), omega[index]), 2 * np.pi, int(count),
-                                         n_samples, vectorised=True, chunk=chunk)
+        phi = floquet.fundamental_matrix(_SpeedSweep(flat.subset(index), omega[index]).lower_rows, 2 * np.pi,
+                                         int(count), n_samples, vectorised=True, chunk=chunk, second_order=True)
         s, _, share = floquet.fixed_frame_exponents(
             phi, 2 * np.pi, lambda psi: fixed_frame_transform(psi, rotor.n_blades))
         exponents[index], dominance[index] = s * omega[index, None], share

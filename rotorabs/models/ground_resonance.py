@@ -307,6 +307,16 @@ def _state_matrix(M, C, K):
     return A
 
 
+def _state_rows(M, C, K):
+    """Lower rows ``-M^-1 [K, C]`` of the rotating-frame state matrix (:func:`_state_matrix`), ``(..., n, 2n)``."""
+    n = M.shape[-1]
+    rhs, out = np.empty(M.shape[:-1] + (2 * n,)), np.empty(M.shape[:-1] + (2 * n,))
+    np.negative(K, out=rhs[..., :n])
+    np.negative(C, out=rhs[..., n:])
+    _solve_arrow(M, rhs, out)
+    return out
+
+
 def _solve_arrow(M, rhs, out):
     """``out = M^-1 rhs`` for the rotating-frame mass matrix, whose blade rows couple only through the body.
 
@@ -316,19 +326,18 @@ def _solve_arrow(M, rhs, out):
     ``X_body = S^-1 (R_body - E D^-1 R_blade)``, ``X_blade = D^-1 R_blade - G X_body``.
     """
     nb = M.shape[-1] - 2
-    d = np.diagonal(M[..., :nb, :nb], axis1=-2, axis2=-1)[..., None]
+    d_inverse = 1 / np.diagonal(M[..., :nb, :nb], axis1=-2, axis2=-1)[..., None]
     E = M[..., nb:, :nb]
-    G = M[..., :nb, nb:] / d
+    G = M[..., :nb, nb:] * d_inverse
     S = M[..., nb:, nb:] - E @ G
-    x_blade, x0, x1 = out[..., :nb, :], out[..., nb, :], out[..., nb + 1, :]
-    np.divide(rhs[..., :nb, :], d, out=x_blade)
+    x_blade, x_body, x0, x1 = out[..., :nb, :], out[..., nb:, :], out[..., nb, :], out[..., nb + 1, :]
+    np.multiply(rhs[..., :nb, :], d_inverse, out=x_blade)
     y = rhs[..., nb:, :] - E @ x_blade
     s00, s01, s10, s11 = (S[..., i, j, None] for i, j in ((0, 0), (0, 1), (1, 0), (1, 1)))
     det = s00 * s11 - s01 * s10
     x0[...] = (s11 * y[..., 0, :] - s01 * y[..., 1, :]) / det
     x1[...] = (s00 * y[..., 1, :] - s10 * y[..., 0, :]) / det
-    x_blade -= G[..., :, :1] * x0[..., None, :]
-    x_blade -= G[..., :, 1:] * x1[..., None, :]
+    x_blade -= G @ x_body
 
 
 def fixed_frame_state_transform(psi, n_blades):
@@ -410,6 +419,10 @@ class _Periodic:
     def state_matrix(self, psi):
         """Rotating-frame ``A`` at the azimuths ``psi``, ``(P, m, 2n, 2n)``."""
         return _state_matrix(*self.matrices(psi))
+
+    def state_rows(self, psi):
+        """Lower rows ``-M^-1 [K, C]`` of the rotating-frame ``A`` at the azimuths ``psi``, ``(P, m, n, 2n)``."""
+        return _state_rows(*self.matrices(psi))
 
     def multiblade_state_matrix(self, psi):
         """Multiblade ``A`` at the azimuths ``psi``, ``(P, m, 2n, 2n)``."""
@@ -499,7 +512,7 @@ def floquet_stability(params, n_blades, blades=None, locked=None, *, tol=1e-7, s
     size = first.size
     out = FloquetResult(np.zeros((size, n), dtype=complex), np.zeros((size, n)), np.zeros(size),
                         np.zeros(size, dtype=int))
-    for index in np.array_split(np.arange(size), max(1, -(-size // block))):
+    for index in np.array_split(np.arange(size), -(-size // block)) if size else ():  # none: all diverged
         point = first[index]
         system = _Periodic.of({k: v[point] for k, v in flat.items()}, {k: v[point] for k, v in per_blade.items()},
                               lock[point], n_blades)
@@ -513,32 +526,44 @@ def floquet_stability(params, n_blades, blades=None, locked=None, *, tol=1e-7, s
                          out.error[inverse].reshape(shape), out.n_steps[inverse].reshape(shape))
 
 
+def _chunk(system):
+    """Steps per evaluation of ``A`` for a block of ``system.size`` points (about 1024 node-points of ``A``)."""
+    return int(np.clip(1024 // system.size, 2, 64))
+
+
 def _fundamental(system, n_steps, n_samples):
     """Fundamental matrix of ``system`` (:class:`_Periodic`) at ``n_samples + 1`` azimuths, ``n_steps`` RK4 steps."""
-    chunk = int(np.clip(1024 // system.size, 2, 64))
-    return floquet.fundamental_matrix(system.state_matrix, 2 * np.pi, n_steps, n_samples, vectorised=True,
-                                      chunk=chunk)
+    return floquet.fundamental_matrix(system.state_rows, 2 * np.pi, n_steps, n_samples, vectorised=True,
+                                      chunk=_chunk(system), second_order=True)
+
+
+def _fundamental_pair(system, n_steps, n_samples):
+    """:func:`_fundamental` with ``n_steps`` and ``2 n_steps`` steps from one evaluation of ``A``."""
+    return floquet.fundamental_pair(system.state_rows, 2 * np.pi, n_steps, n_samples, vectorised=True,
+                                    chunk=max(1, _chunk(system) // 2), second_order=True)
 
 
 def _converge(system, index, start, tol, out, max_steps, n_samples):
     """Step doubling for one block: each point from its own ``start`` until converged; results into ``out``.
 
-    At each step count ``n`` the points starting there join (their ``n``-step integration is the
-    coarse one), every active point is integrated with ``2 n`` steps, the converged ones leave and the
-    others keep the ``2 n`` result as their next coarse one.
+    At each step count ``n`` the points starting there join (their ``n``- and ``2 n``-step
+    integrations share the evaluations of ``A``, :func:`_fundamental_pair`), the points still
+    active from ``n / 2`` are integrated with ``2 n`` steps (their ``n``-step result is the coarse
+    one), the converged ones leave and the others keep the ``2 n`` result as their next coarse one.
     """
     n_steps = int(start.min())
     active = np.zeros(0, dtype=int)
     n = 2 * system.coefficients.shape[-1]
     coarse = np.zeros((0, n_samples + 1, n, n))
     while active.size or np.any(start >= n_steps):
-        joining = np.flatnonzero(start == n_steps)
-        if joining.size:
-            coarse = np.concatenate([coarse, _fundamental(system.subset(joining), n_steps, n_samples)])
-            active = np.concatenate([active, joining])
         if 2 * n_steps > max_steps:
             raise RuntimeError(f"Floquet exponents not converged to the tolerance with {max_steps} steps")
-        fine = _fundamental(system.subset(active), 2 * n_steps, n_samples)
+        fine = _fundamental(system.subset(active), 2 * n_steps, n_samples) if active.size else coarse
+        joining = np.flatnonzero(start == n_steps)
+        if joining.size:
+            pair = _fundamental_pair(system.subset(joining), n_steps, n_samples)
+            coarse, fine = (np.concatenate([old, new]) for old, new in zip((coarse, fine), pair, strict=True))
+            active = np.concatenate([active, joining])
         error = np.abs(_largest_real_part(fine) - _largest_real_part(coarse)) / 15
         done = error <= tol[active]
         if done.any():

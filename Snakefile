@@ -35,6 +35,27 @@ STUDY_TARGETS = [*S2_TARGETS, *S3_TARGETS, *S4_TARGETS, *S5_TARGETS, *SE_TARGETS
 
 
 include: "workflow/rules/figures.smk"
+
+
+# The reconciled scenario (config scenarios.reconciled, config/scenarios/reconciled.yaml): the thesis
+# studies again under the identified inputs, as a module of the same rule files whose results/... paths
+# become results/reconciled/...; its rules are named reconciled_<rule>. Only the studies whose
+# configuration the scenario changes are requested (SCENARIO_TARGETS); the others' claims are the
+# stated run's.
+if "reconciled" in SCENARIOS:
+
+    module reconciled:
+        snakefile:
+            "workflow/scenario.smk"
+        config:
+            SCENARIOS["reconciled"].config
+        replace_prefix:
+            {"results/": "results/reconciled/"}
+
+    use rule * from reconciled as reconciled_*
+
+
+include: "workflow/rules/scenarios.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/publish.smk"
 
@@ -50,12 +71,14 @@ localrules:
     s7_tables,
     beyond_tables,
     scorecard,
+    scenario_scorecard,
 
 
 rule all:
     """Everything: every study dataset, table, figure family, the report and the publish bundle."""
     input:
         STUDY_TARGETS,
+        SCENARIO_TARGETS,
         REPORT_TARGETS,
         PUBLISH_TARGETS,
     default_target: True

@@ -7,17 +7,25 @@ Run as a script: ``python benchmarks/bench_design.py``. Prints
   check by the plain S2 analysis), with its generations and designs evaluated;
 - the cost per design of the objective and the constraint (smaller modal damping ratio, 1/rev stroke)
   evaluated batched, one call for a whole population, against a plain per-case Python loop (scipy
-  eigenvalues and a 2x2 solve per design), both measured in this run on the same designs, and the ratio.
+  eigenvalues and a 2x2 solve per design), both measured in this run on the same designs, and the ratio;
+- the CPU time of the workflow's S2 fronts job and of the ground-resonance design job (S3 model) with the
+  default configuration's arguments, and the cost per design of the batched ground-resonance margin
+  (one eigen-analysis of the population x RPM grid) against the plain S3 study run per design.
 """
 
 import time
+from pathlib import Path
 
 import numpy as np
 import scipy.linalg as sl
+import yaml
 from timing import best_of
 
+from rotorabs.jobs import expand_ranges
 from rotorabs.models import rigid_blade_radial as model
 from rotorabs.studies import beyond_design as bd
+from rotorabs.studies import beyond_ground_resonance_design as gr
+from rotorabs.studies import s3
 
 CLAIMS = "data/thesis_claims.csv"
 NU_ZETA = 0.7
@@ -66,6 +74,35 @@ def main():
         print(f"  batched            : {t_batched / n * 1e6:8.2f} us per design")
         print(f"  per-case loop      : {t_loop / n * 1e6:8.2f} us per design")
         print(f"  ratio (loop/batch) : {t_loop / t_batched:8.1f} x")
+    workflow_jobs()
+
+
+def cpu_seconds(fn):
+    t0 = time.process_time()
+    fn()
+    return time.process_time() - t0
+
+
+def workflow_jobs():
+    """The fronts and ground-resonance design jobs with the default configuration's arguments (CPU s)."""
+    config = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
+    fronts = config["beyond"]["design"]["fronts"]
+    print(f"S2 fronts job (beyond.design.fronts): {cpu_seconds(lambda: bd.pareto_fronts(CLAIMS, **fronts)):.2f} s CPU")
+    kwargs = expand_ranges({**config["beyond"]["design"]["ground_resonance"], "thesis_cases": config["s3"]["grid"],
+                            **{k: config["s3"][k] for k in ("tuning_rpm", "label_rpm")}})
+    rotor = Path(__file__).parents[1] / "rotorabs" / "rotors" / "afdd.yaml"
+    seconds = cpu_seconds(lambda: gr.ground_resonance_design(rotor, **kwargs))
+    print(f"ground-resonance design job (beyond.design.ground_resonance): {seconds:.2f} s CPU")
+    margin = gr.quantities(rotor, kwargs["rpm"], tuning_rpm=kwargs["tuning_rpm"])["ground_resonance_margin"]
+    rng = np.random.default_rng(0)
+    bounds = kwargs["bounds"]
+    for n in (15, 200):
+        population = {v: rng.uniform(*bounds[v], size=n) for v in gr.VARIABLES}
+        t_batched = best_of(lambda p=population: margin(p))
+        t_plain = best_of(lambda p=population: [s3.rpm_sweep(kwargs["rpm"], *(p[v][k] for v in gr.VARIABLES),
+                                                             rotor=rotor) for k in range(len(p["a"]))], repeat=1)
+        print(f"ground-resonance margin, {n} designs x {len(kwargs['rpm'])} RPM: batched "
+              f"{t_batched / n * 1e3:.2f} ms, plain S3 study per design {t_plain / n * 1e3:.2f} ms per design")
 
 
 if __name__ == "__main__":

@@ -10,6 +10,11 @@ rotors:             # rotor data files (every value with its source); point one 
   bo105: rotorabs/rotors/bo105.yaml   # BO-105-type hingeless rotor, thesis Tables C-2, C-3 (S5, S6, S7)
   hart1: rotorabs/rotors/hart1.yaml   # HART I rotor, thesis Tables C-4...C-7 (S5, SE)
 
+scenarios:          # other inputs for the thesis studies, run beside these under results/<name>/ (workflow/scenario.smk)
+  reconciled:       # the inputs the thesis leaves unstated, identified on some claims and validated on others
+    file: config/scenarios/reconciled.yaml
+    figure_families: []   # families drawn in this scenario too (the report shows them beside the stated ones)
+
 figure_files:       # how figures are written: formats (png, pdf) and PNG resolution (dots per inch)
   formats: [png]    # PDF as well: --configfile config/pdf.yaml (the default run stays within its time budget)
   dpi: 150
@@ -48,7 +53,7 @@ s2:
     alpha_f: 1.0
     frequency: {start: 0.0, stop: 2.0, num: 4001}
   table_5_3:
-    nu_zeta_chapter_2: 0.7            # the Chapter-2 value, reported alongside the justified one
+    nu_zeta: 0.7                      # /rev, the claims are scored at it: the Chapter-2 value (stated)
     identify_bounds: [0.6, 0.85]      # search interval (/rev) for the least-squares nu_zeta
   nu_zeta_identification:   # the same nu_zeta identified on the odd rows and validated on the even rows (issue #13)
     bounds: [0.6, 0.85]     # /rev, stated before fitting: a soft-inplane hingeless rotor
@@ -78,6 +83,10 @@ s4:
     zeta_a: 0.3
     alpha_m: 0.05
     alpha_f: {start: 0.5, stop: 1.5, num: 1001}
+  identification:   # which unstated input explains the chordwise maxima: fitted on a = 0.5, tested on a = 0.3, 0.7
+    candidates: [e, c_a, alpha_m_scale, zeta_a_scale]   # rotorabs.studies.identify_s4.CANDIDATES (bounds there)
+    n_alpha_f: 1001   # alpha_f points over 0.5...1.5 of each maximum (refined by a parabola)
+    n_starts: 4
   figures:         # figure family (one job, rotorabs.figures module) -> thesis figures it draws
     s4_damping: ["4-3", "4-4", "4-5", "4-6", "4-7", "4-8", "4-9", "4-10", "4-11", "4-12", "4-13", "4-14"]
     s4_amplitude: ["4-15", "4-16", "4-17", "4-18", "4-19", "4-20", "4-21", "4-22", "4-23", "4-24", "4-25", "4-26"]
@@ -224,6 +233,22 @@ beyond:
       zeta_L: 0.0
       seed: 0
       restarts: 1
+      passes: 0       # no re-refining passes, no SLSQP polish: together 60 % of the job, they moved the
+      polish: false   # fronts by < 4e-5 (relative), the spread between seeds (docs/models/absorber_design.md)
+    ground_resonance:   # S3 model: results/beyond/ground_resonance_design.nc (rotorabs.studies.beyond_ground_resonance_design)
+      rpm: {start: 620.0, stop: 870.0, num: 21}   # the margin's speeds: S3's coalescence window, every 12.5 RPM
+      design_rpm: 720.0     # RPM of min_damping_ratio (AFDD nominal speed); the tuning is s3.tuning_rpm
+      bounds: {a: [0.2, 0.9], zeta_a: [0.05, 1.0], alpha_m: [0.005, 0.05]}   # a over R - e
+      objective: {name: ground_resonance_margin, sense: maximise}   # names: ground_resonance_margin, min_damping_ratio
+      constraints:          # name -> {lower, upper}: ground_resonance_margin (1/s), min_damping_ratio, alpha_m
+        min_damping_ratio: {lower: 0.02}
+      alpha_m_limits: [0.01, 0.03, 0.05]   # the front (epsilon constraints); the Table 3-5 masses
+      seed: 0
+      restarts: 1
+      popsize: 5        # 15 designs per generation: the eigen-analysis is 21 RPM x 16 states per design
+      refine: 1
+      passes: 0
+      polish: false     # SLSQP on the min over RPM and modes cost 4x the evolutions for < 3e-5 (relative)
   failures:         # the AFDD rotor of Chapter 3 with one failed absorber (thesis 7.2.5 item 3); docs/models/failed_absorbers.md
     stability:      # each failure state over the RPM sweep, for absorber cases of Table 3-5
       rpm: {start: 200.0, stop: 1000.0, num: 41}   # 20 RPM steps
@@ -283,6 +308,7 @@ beyond:
   figures:
     beyond_hammond: ["beyond-hammond-stability"]
     beyond_design: ["beyond-design-front"]
+    beyond_ground_resonance_design: ["beyond-ground-resonance-front"]
     beyond_failures: ["beyond-failures-stability", "beyond-failures-spread"]
     beyond_articulated: ["beyond-articulated-absorbers"]
     beyond_harvesting: ["beyond-harvesting-load", "beyond-harvesting-flight"]

@@ -28,6 +28,10 @@ s4:
     c_a: [0.0, 0.04]
     a: [0.3, 0.7]
     alpha_f: {start: 0.5, stop: 1.5, num: 21}
+  identification:
+    candidates: [e]
+    n_alpha_f: 201
+    n_starts: 2
   figures:
     s4_damping: ["4-3"]
     s4_amplitude: ["4-17"]
@@ -115,6 +119,7 @@ beyond:
   design:
     reference: {restarts: 1}
     fronts: {stroke_limits: [0.02], alpha_m_limits: [0.05], n_sample_log2: 6}
+    ground_resonance: {rpm: {start: 620.0, stop: 870.0, num: 3}, alpha_m_limits: [0.05]}
   failures:
     stability: {rpm: {start: 600.0, stop: 900.0, num: 7}, a: [0.7], zeta_a: [0.3], alpha_m: [0.05]}
     spread: {rpm: {start: 700.0, stop: 800.0, num: 3}, sigmas: [0.0, 0.1], n_samples: 4}

@@ -246,6 +246,7 @@ def path_problems(config, base: Path) -> list[str]:
     """Files named in the configuration (relative to ``base``, the repository) that do not exist."""
     named = [(("thesis_claims",), config.get("thesis_claims")), (("thesis_captions",), config.get("thesis_captions"))]
     named += [(("rotors", name), file) for name, file in (config.get("rotors") or {}).items()]
+    named += [(("scenarios", name, "file"), spec.get("file")) for name, spec in (config.get("scenarios") or {}).items()]
     lines = []
     for path, file in named:
         if isinstance(file, str) and not (base / file).is_file():

@@ -14,6 +14,10 @@ the bounds, local refining evolutions from the best distinct designs found, then
 polish under the same bounds and constraints, kept only if it is better. A ``seed`` makes
 the run reproducible.
 
+Problems by name: :func:`named_problem` builds a problem from a vocabulary of named, batched
+quantities (objective and constraints chosen by name, e.g. from a configuration file) and refuses
+unknown names with the allowed ones.
+
 Pareto fronts: :func:`nondominated` filters a batch of evaluated designs;
 :func:`epsilon_sweep` re-solves a problem with the upper limit of a constraint or of a
 variable stepped over a range (the epsilon-constraint method).
@@ -31,7 +35,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from scipy.optimize import Bounds, NonlinearConstraint, differential_evolution, minimize
 
-__all__ = ["Constraint", "Problem", "Solution", "solve", "nondominated", "epsilon_sweep"]
+__all__ = ["Constraint", "Problem", "Solution", "named_problem", "solve", "nondominated", "epsilon_sweep"]
 
 Population = Mapping[str, np.ndarray]
 """Design variables by name, each an array of shape ``(n_pop,)``."""
@@ -83,6 +87,42 @@ class Problem:
             raise KeyError(f"{name!r} is neither a variable nor a constraint")
         return replace(self, constraints=tuple(replace(c, upper=float(upper)) if c.name == name else c
                                                for c in self.constraints))
+
+
+def named_problem(variables: Mapping[str, tuple[float, float]],
+                  quantities: Mapping[str, Callable[[Population], np.ndarray]], objective: str, *,
+                  sense: str = "maximise", constraints: Mapping[str, Mapping[str, float]] | None = None) -> Problem:
+    """A :class:`Problem` whose objective and constraints are named entries of ``quantities``.
+
+    ``quantities`` is the vocabulary: name -> batched function of a population (shape
+    ``(n_pop,)``). ``objective`` names one of them, ``sense`` is ``"maximise"`` or
+    ``"minimise"``; ``constraints`` maps names to ``{"lower": ..., "upper": ...}`` (either
+    may be left out: unbounded). A constraint may also name a design variable: its limits
+    narrow the variable's bounds (e.g. an absorber mass budget on ``alpha_m``). Constraints
+    keep their names, so :meth:`Problem.with_limit` and :func:`epsilon_sweep` step them. An
+    unknown name, sense or limit key raises ``ValueError`` naming it and the allowed ones.
+    """
+    def refuse(kind, name, allowed):
+        raise ValueError(f"unknown {kind} {name!r}; allowed: {', '.join(allowed)}")
+
+    if objective not in quantities:
+        refuse("objective", objective, sorted(quantities))
+    if sense not in ("maximise", "minimise"):
+        refuse("sense", sense, ("maximise", "minimise"))
+    bounds, limited = dict(variables), []
+    for name, limits in (constraints or {}).items():
+        if name not in quantities and name not in variables:
+            refuse("constraint", name, sorted({*quantities, *variables}))
+        for key in limits:
+            if key not in ("lower", "upper"):
+                refuse(f"limit of {name!r}", key, ("lower", "upper"))
+        lower, upper = float(limits.get("lower", -np.inf)), float(limits.get("upper", np.inf))
+        if name in variables:
+            low, high = bounds[name]
+            bounds[name] = (max(low, lower), min(high, upper))
+        else:
+            limited.append(Constraint(name, quantities[name], upper=upper, lower=lower))
+    return Problem(bounds, quantities[objective], tuple(limited), maximise=sense == "maximise")
 
 
 @dataclass(frozen=True)

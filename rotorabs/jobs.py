@@ -118,14 +118,17 @@ def write_frame(frame, csv, md=None, caption: str = ""):
     logging.getLogger("rotorabs.job").info("wrote %s rows to %s", len(frame), csv)
 
 
-def write_tables(tables: list, inputs: dict):
+def write_tables(tables: list, inputs: dict, outputs: list | None = None):
     """The tables of one job: each entry ``{function, args, kwargs, csv, md, caption}`` calls
     ``function`` with ``args`` (parameter -> the name of one of ``inputs``) and ``kwargs``; every input
-    is loaded once."""
+    is loaded once. ``outputs``: the files written, in the order of the tables' ``csv`` and ``md`` (the
+    job's declared outputs, which a scenario module puts under results/<scenario>/); by default the
+    tables' own paths."""
     loaded = load_inputs(inputs)
+    files = iter(outputs if outputs is not None else [f for t in tables for f in (t["csv"], t.get("md")) if f])
     for t in tables:
         frame = resolve(t["function"])(**{p: loaded[name] for p, name in t["args"].items()}, **t["kwargs"])
-        write_frame(frame, t["csv"], t.get("md"), t.get("caption", ""))
+        write_frame(frame, next(files), next(files) if t.get("md") else None, t.get("caption", ""))
 
 
 def make_figures(module: str, numbers: list, inputs: dict, out_dir, formats=("png", "pdf"), dpi=150):

@@ -483,7 +483,7 @@ def _anchors(figures: list[dict], tables: list[dict]) -> dict:
 
 
 def render(figures: list[dict], tables: list[dict], card: pd.DataFrame, captions: pd.DataFrame,
-           problems: list[dict], version: str, out_dir) -> dict[str, str]:
+           problems: list[dict], version: str, out_dir, scenario_counts: pd.DataFrame | None = None) -> dict[str, str]:
     """The report pages, file name (:func:`rotorabs.report_pages.pages`) -> HTML.
 
     ``figures``: dicts ``{number, module, png, dataset, context}`` (``family`` optional; ``context``: the
@@ -502,7 +502,10 @@ def render(figures: list[dict], tables: list[dict], card: pd.DataFrame, captions
     common = {"navigation": _navigation(chapter_list), "version": version}
     html = {report_pages.INDEX: env.get_template("index.html").render(
         **common, current=report_pages.INDEX, bars=study_bars(card, pages),
-        chapters=chapters, problems=problems, statuses=STATUSES)}
+        chapters=chapters, problems=problems, statuses=STATUSES,
+        scenario_counts=None if scenario_counts is None else {
+            "columns": [header(c) for c in scenario_counts.columns],
+            "rows": [[_cell(v) for v in row] for row in scenario_counts.itertuples(index=False)]})}
     for ch in chapters:
         html[ch["page"]] = env.get_template("chapter.html").render(**common, current=ch["page"], ch=ch,
                                                                     statuses=STATUSES)
@@ -519,8 +522,57 @@ def scorecard_frame(thesis_claims, **claims) -> pd.DataFrame:
                      load_thesis_claims(thesis_claims))
 
 
+def scenario_scorecard_frame(thesis_claims, scenario_file, scenario: str = "reconciled", **claims) -> pd.DataFrame:
+    """Every thesis claim as stated and in the input scenario ``scenario`` (:mod:`rotorabs.scenarios`).
+
+    ``claims``: the stated run's claims tables by study (``S2=...``) and the scenario's as
+    ``<scenario>_<study>`` (CSV paths or DataFrames); ``scenario_file``: the scenario file, whose
+    identified inputs name the claims they were fitted to and validated on. Per claim: the stated value
+    and status (reproduced, differs, not covered), the scenario's value and status
+    (:func:`rotorabs.scenarios.reconciled_status`: fitted, reproduced on validation, reproduced,
+    differs, not covered), the identified input behind it and the scenario's note (the reason).
+    """
+    from rotorabs import scenarios
+
+    thesis = load_thesis_claims(thesis_claims)
+    prefix = f"{scenario}_"
+    stated = scorecard_frame(thesis, **{k: v for k, v in claims.items() if not k.startswith(prefix)})
+    theirs = scorecard_frame(thesis, **{k.removeprefix(prefix): v for k, v in claims.items() if k.startswith(prefix)})
+    spec = scenarios.identified(scenario_file)
+    role = {cid: (entry["key"], kind) for entry in spec for kind in ("fitted", "validation") for cid in entry[kind]}
+    out = stated[["id", "study", "quantity", "thesis_value", "unit"]].copy()
+    out["stated_value"] = stated["computed_value"]
+    out["stated_status"] = stated["status"]
+    out[f"{scenario}_value"] = theirs["computed_value"]
+    out[f"{scenario}_status"] = [scenarios.status_in(cid, status, spec) for cid, status in zip(theirs["id"],
+                                                                                                theirs["status"])]
+    out["identified_input"] = [f"{role[c][0]} ({role[c][1]})" if c in role else "" for c in out["id"]]
+    out["note"] = theirs["note"]
+    return out
+
+
+def scenario_counts_frame(thesis_claims, scenario_file, scenario: str = "reconciled", **claims) -> pd.DataFrame:
+    """Per study (and ``all``), the claims of :func:`scenario_scorecard_frame` by status as stated and in
+    ``scenario``, and those reproduced as stated or on validation."""
+    card = scenario_scorecard_frame(thesis_claims, scenario_file, scenario, **claims)
+    from rotorabs.scenarios import FITTED, REPRODUCED_ON_VALIDATION
+
+    reproduced, differs = STATUSES[:2]
+    stated = pd.crosstab(card["study"], card["stated_status"]).reindex(columns=list(STATUSES), fill_value=0)
+    theirs = pd.crosstab(card["study"], card[f"{scenario}_status"]).reindex(
+        columns=[reproduced, REPRODUCED_ON_VALIDATION, FITTED, differs, NOT_COVERED], fill_value=0)
+    table = pd.concat([stated.add_prefix("stated_"), theirs.add_prefix(f"{scenario}_")], axis=1)
+    table.columns = [c.replace(" ", "_") for c in table.columns]
+    table["reproduced_as_stated_or_on_validation"] = card.groupby("study").apply(
+        lambda g: int(((g["stated_status"] == reproduced)
+                       | (g[f"{scenario}_status"] == REPRODUCED_ON_VALIDATION)).sum()), include_groups=False)
+    table["total"] = card.groupby("study").size()
+    table.loc["all"] = table.sum()
+    return table.reset_index()
+
+
 def build(figures: list[dict], tables: list[dict], claims: dict, thesis_claims, captions, rotors: dict,
-          datasets: dict, html_path, csv_path=None) -> pd.DataFrame:
+          datasets: dict, html_path, csv_path=None, scenario_counts=None) -> pd.DataFrame:
     """Write the report's index page to ``html_path`` and its other pages beside it (the files of
     :func:`rotorabs.report_pages.pages`), and the claims scorecard to ``csv_path`` unless it is ``None``
     (the workflow writes it in its own job); return the scorecard.
@@ -536,6 +588,8 @@ def build(figures: list[dict], tables: list[dict], claims: dict, thesis_claims, 
         name of :data:`ROTORS`.
     datasets : dataset name -> netCDF path or :class:`xarray.Dataset`, for every name of :data:`DATASETS`
         (other names are not opened).
+    scenario_counts : the claims by status as stated and in the reconciled scenario
+        (:func:`scenario_counts_frame`; CSV path or DataFrame), shown on the index; ``None``: none.
 
     Reads nothing it is not given; a missing rotor, dataset or table raises ``KeyError`` naming it.
     """
@@ -556,6 +610,8 @@ def build(figures: list[dict], tables: list[dict], claims: dict, thesis_claims, 
     if csv_path is not None:
         write_text(card.to_csv(index=False), csv_path)
     out_dir = Path(html_path).parent
-    for name, text in render(figures, tables, card, frame, problems, __version__, out_dir).items():
+    counts = scenario_counts if scenario_counts is None or isinstance(scenario_counts, pd.DataFrame) \
+        else pd.read_csv(scenario_counts)
+    for name, text in render(figures, tables, card, frame, problems, __version__, out_dir, counts).items():
         write_text(text, html_path if name == report_pages.INDEX else out_dir / name)
     return card

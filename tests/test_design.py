@@ -96,6 +96,32 @@ def test_epsilon_sweep_over_a_constraint_and_a_variable():
     assert (out["x"][:, 1] <= 0.1 + 1e-12).all()
 
 
+def test_named_problem_resolves_objective_sense_and_limits_by_name():
+    """The disc problem by name: a limit on a quantity, a budget on a variable (narrowing its bound), both
+    senses; the optima are analytic: max x + y = 0.1 + sqrt(0.99) with x <= 0.1, min = -sqrt(2)."""
+    quantities = {"sum": lambda p: p["x"] + p["y"], "r2": lambda p: p["x"] ** 2 + p["y"] ** 2}
+    bounds = {"x": (-2.0, 2.0), "y": (-2.0, 2.0)}
+    limited = design.named_problem(bounds, quantities, "sum", constraints={"r2": {"upper": 1.0}, "x": {"upper": 0.1}})
+    assert limited.variables["x"] == (-2.0, 0.1) and [c.name for c in limited.constraints] == ["r2"]
+    assert design.solve(limited, seed=0).objective == pytest.approx(0.1 + np.sqrt(0.99), rel=1e-7)
+    lowest = design.named_problem(bounds, quantities, "sum", sense="minimise", constraints={"r2": {"upper": 1.0}})
+    assert design.solve(lowest, seed=0).objective == pytest.approx(-np.sqrt(2.0), rel=1e-7)
+
+
+@pytest.mark.parametrize("objective, sense, constraints, message", [
+    ("area", "maximise", None, "unknown objective 'area'; allowed: r2, sum"),
+    ("sum", "largest", None, "unknown sense 'largest'; allowed: maximise, minimise"),
+    ("sum", "maximise", {"stroke": {"upper": 1.0}}, "unknown constraint 'stroke'; allowed: r2, sum, x, y"),
+    ("sum", "maximise", {"r2": {"max": 1.0}}, "unknown limit of 'r2' 'max'; allowed: lower, upper"),
+])
+def test_named_problem_refuses_unknown_names_with_the_allowed_ones(objective, sense, constraints, message):
+    quantities = {"sum": lambda p: p["x"] + p["y"], "r2": lambda p: p["x"] ** 2 + p["y"] ** 2}
+    with pytest.raises(ValueError) as error:
+        design.named_problem({"x": (-2.0, 2.0), "y": (-2.0, 2.0)}, quantities, objective, sense=sense,
+                             constraints=constraints)
+    assert str(error.value) == message
+
+
 def test_nondominated_against_a_pairwise_loop():
     rng = np.random.default_rng(3)
     values = rng.normal(size=(300, 3))

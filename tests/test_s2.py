@@ -78,7 +78,7 @@ def test_identified_nu_zeta_minimises_the_misfit_and_reproduces_the_rigid_column
     at it every one of the 27 cases is within the claims table's default tolerance (5 % or half a
     unit of the last printed digit) of the thesis."""
     nu = dict(zip(table["nu_zeta_role"].values, table["nu_zeta"].values))
-    assert nu["thesis_chapter_2"] == 0.7  # thesis Chapter 2: nu_zeta = 0.7 /rev
+    assert nu["scored"] == 0.7  # scored at the default: thesis Chapter 2, nu_zeta = 0.7 /rev
     nu_j = float(nu["justified"])
     cases = s2.table_5_3_cases(CLAIMS)
     probe = s2.table_5_3(cases, {"below": nu_j - 1e-3, "justified": nu_j, "above": nu_j + 1e-3})

@@ -19,6 +19,7 @@ import pytest
 import yaml
 from repository import copy_of_repository
 
+from rotorabs import scenarios
 from rotorabs.claims import load_thesis_claims
 from rotorabs.datasets import open_dataset
 from rotorabs.studies import s2
@@ -101,12 +102,38 @@ def test_datasets_equal_the_package_called_directly(checkout):
     direct = s2.modal_sweep(0.7, 0.3, 0.05, 1.0)
     np.testing.assert_allclose(modal["damping_ratio"].sel(a=0.7, zeta_a=0.3, alpha_m=0.05, alpha_f=1.0),
                                direct["damping_ratio"], rtol=1e-12)
-    # the identified nu_zeta of Table 5-3, by the package from the thesis claims, is the one in the table
+    # the least-squares nu_zeta of Table 5-3, by the package from the thesis claims, is the one in the table
     cases = s2.table_5_3_cases(load_thesis_claims(REPO / "data/thesis_claims.csv"))
     nu = s2.identify_nu_zeta(cases, bounds=tuple(merged_test_config()["s2"]["table_5_3"]["identify_bounds"]))
     table = (checkout / "results/tables/table_5-3.md").read_text()
     assert f"{nu:.4f}" in table
     assert table.count("\n|") == 2 + len(cases)  # header, rule and one row per thesis case
+
+
+def test_reconciled_scenario_runs_beside_the_stated_one(checkout):
+    """The stated run scores Table 5-3 at the Chapter-2 nu_zeta, the reconciled scenario (results/reconciled/)
+    at the identified one, each equal to the package called directly; the scenario runs only the studies
+    its overlay changes, and the scenario scorecard marks the fitted rows fitted."""
+    scenario_file = REPO / "config/scenarios/reconciled.yaml"
+    entry = {e["key"]: e for e in scenarios.identified(scenario_file)}["s2.table_5_3.nu_zeta"]
+    cases = s2.table_5_3_cases(load_thesis_claims(REPO / "data/thesis_claims.csv"))
+    for nu, claims in ((0.7, "results/tables/claims_s2.csv"),
+                       (entry["value"], "results/reconciled/tables/claims_s2.csv")):
+        table = pd.read_csv(checkout / claims).set_index("id")
+        direct = 100 * s2.table_5_3(cases, {"scored": nu})["computed"].values[:, 0]
+        np.testing.assert_allclose(table.loc[cases["id"], "computed_value"].astype(float), direct, rtol=1e-3)
+    overlay = yaml.safe_load(scenario_file.read_text())["overlay"]
+    written = {p.name for p in (checkout / "results/reconciled").iterdir()}
+    assert {"s2", "tables", "logs", "benchmarks"} <= written
+    assert not {"s3", "se", "s6", "s7", "figures"} - set(overlay) & written  # unchanged studies: the stated run's
+    card = pd.read_csv(checkout / "results/tables/scorecard_scenarios.csv").set_index("id")
+    assert set(card.index[card["reconciled_status"] == "fitted"]) == scenarios.Scenario(
+        "reconciled", "", "", scenarios.identified(scenario_file), {}).fitted_ids
+    validated = card.loc[entry["validation"]]
+    assert set(validated["reconciled_status"]) <= {"reproduced on validation", "differs"}
+    counts = pd.read_csv(checkout / "results/tables/scorecard_scenarios_counts.csv").set_index("study")
+    assert counts.loc["all", "total"] == len(card) == 120
+    assert "As stated and reconciled" in (checkout / "results/report/report.html").read_text()
 
 
 def test_every_family_draws_its_figures(checkout):

@@ -3,7 +3,7 @@ title: rotorabs study matrix (config/config.yaml, with any overlay merged onto i
 description: Every parameter of every study; values outside the ranges below stop the run before any job.
 type: object
 additionalProperties: false
-required: [thesis_claims, thesis_captions, rotors, figure_files, publish, limits, s2, s3, s4, s5, se, s6, s7, beyond]
+required: [thesis_claims, thesis_captions, rotors, scenarios, figure_files, publish, limits, s2, s3, s4, s5, se, s6, s7, beyond]
 $defs:
   position:       # absorber radial position / R
     type: number
@@ -116,6 +116,20 @@ properties:
       afdd: {$ref: "#/$defs/rotor_file"}
       bo105: {$ref: "#/$defs/rotor_file"}
       hart1: {$ref: "#/$defs/rotor_file"}
+  scenarios:        # other input scenarios of the thesis studies, run beside this one under results/<name>/
+    type: object
+    additionalProperties: false
+    properties:
+      reconciled:
+        type: object
+        additionalProperties: false
+        required: [file, figure_families]
+        properties:
+          file: {type: string, pattern: "\\.ya?ml$"}   # the scenario file (config/schema/scenario.schema.yaml)
+          figure_families:                            # the figure families drawn in the scenario as well
+            type: array
+            uniqueItems: true
+            items: {type: string, pattern: "^[a-z0-9_]+$"}
   figure_files:
     type: object
     additionalProperties: false
@@ -213,9 +227,9 @@ properties:
       table_5_3:
         type: object
         additionalProperties: false
-        required: [nu_zeta_chapter_2, identify_bounds]
+        required: [nu_zeta, identify_bounds]
         properties:
-          nu_zeta_chapter_2: {$ref: "#/$defs/positive"}
+          nu_zeta: {$ref: "#/$defs/positive"}
           identify_bounds:
             type: array
             minItems: 2
@@ -267,7 +281,7 @@ properties:
   s4:
     type: object
     additionalProperties: false
-    required: [nu_zeta, zeta_L, e, c_a, chord, grid, sensitivity, figures]
+    required: [nu_zeta, zeta_L, e, c_a, chord, grid, sensitivity, identification, figures]
     properties:
       nu_zeta: {$ref: "#/$defs/positive"}
       zeta_L: {$ref: "#/$defs/damping"}
@@ -294,6 +308,18 @@ properties:
           zeta_a: {$ref: "#/$defs/damping"}
           alpha_m: {$ref: "#/$defs/mass_ratio"}
           alpha_f: {$ref: "#/$defs/positive_range"}
+      identification:
+        type: object
+        additionalProperties: false
+        required: [candidates, n_alpha_f, n_starts]
+        properties:
+          candidates:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {enum: [e, c_a, alpha_m_scale, zeta_a_scale]}
+          n_alpha_f: {$ref: "#/$defs/count"}
+          n_starts: {$ref: "#/$defs/count"}
       figures:
         type: object
         additionalProperties: false
@@ -572,7 +598,7 @@ properties:
       design:
         type: object
         additionalProperties: false
-        required: [reference, fronts]
+        required: [reference, fronts, ground_resonance]
         properties:
           reference:
             type: object
@@ -587,7 +613,7 @@ properties:
           fronts:
             type: object
             additionalProperties: false
-            required: [stroke_limits, alpha_m_limits, n_sample_log2, nu_zeta, zeta_L, seed, restarts]
+            required: [stroke_limits, alpha_m_limits, n_sample_log2, nu_zeta, zeta_L, seed, restarts, passes, polish]
             properties:
               stroke_limits: {type: array, minItems: 1, items: {$ref: "#/$defs/positive"}}
               alpha_m_limits: {type: array, minItems: 1, items: {$ref: "#/$defs/positive_fraction"}}
@@ -596,6 +622,48 @@ properties:
               zeta_L: {$ref: "#/$defs/damping"}
               seed: {type: integer, minimum: 0}
               restarts: {type: integer, minimum: 1, maximum: 100}
+              passes: {type: integer, minimum: 0, maximum: 10}
+              polish: {type: boolean}
+          ground_resonance:   # rotorabs.studies.beyond_ground_resonance_design (names: its OBJECTIVES, CONSTRAINTS)
+            type: object
+            additionalProperties: false
+            required: [rpm, design_rpm, bounds, objective, constraints, alpha_m_limits, seed, restarts, popsize, refine,
+                       passes, polish]
+            properties:
+              rpm: {$ref: "#/$defs/positive_range"}
+              design_rpm: {$ref: "#/$defs/positive"}
+              bounds:
+                type: object
+                additionalProperties: false
+                required: [a, zeta_a, alpha_m]
+                properties:
+                  a: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/position"}}
+                  zeta_a: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/damping"}}
+                  alpha_m: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/positive_fraction"}}
+              objective:
+                type: object
+                additionalProperties: false
+                required: [name, sense]
+                properties:
+                  name: {enum: [ground_resonance_margin, min_damping_ratio]}
+                  sense: {enum: [maximise, minimise]}
+              constraints:
+                type: object
+                propertyNames: {enum: [ground_resonance_margin, min_damping_ratio, alpha_m]}
+                additionalProperties:
+                  type: object
+                  additionalProperties: false
+                  minProperties: 1
+                  properties:
+                    lower: {type: number}
+                    upper: {type: number}
+              alpha_m_limits: {type: array, minItems: 1, items: {$ref: "#/$defs/positive_fraction"}}
+              seed: {type: integer, minimum: 0}
+              restarts: {type: integer, minimum: 1, maximum: 100}
+              popsize: {type: integer, minimum: 3, maximum: 100}
+              refine: {type: integer, minimum: 1, maximum: 20}
+              passes: {type: integer, minimum: 0, maximum: 10}
+              polish: {type: boolean}
       failures:
         type: object
         additionalProperties: false
@@ -711,6 +779,10 @@ properties:
             allOf:
               - $ref: "#/$defs/figure_list"
               - items: {enum: [beyond-design-front]}
+          beyond_ground_resonance_design:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [beyond-ground-resonance-front]}
           beyond_failures:
             allOf:
               - $ref: "#/$defs/figure_list"

@@ -40,8 +40,8 @@ from rotorabs.studies.grid import PARAMETER_ATTRS, labelled_coordinate, scalar_c
 from rotorabs.studies.two_dof import MODES, stroke_per_lag
 
 __all__ = ["VARIABLES", "BOUNDS", "STROKE_LIMIT", "REFERENCE_LABEL", "THESIS_LABEL", "min_damping_ratio",
-           "stroke_r_per_degree", "performance", "s2_problem", "thesis_designs", "reference_design", "pareto_fronts",
-           "findings"]
+           "stroke_r_per_degree", "performance", "s2_quantities", "s2_problem", "thesis_designs", "reference_design",
+           "pareto_fronts", "findings"]
 
 VARIABLES = ("a", "zeta_a", "alpha_m", "alpha_f")
 """The S2 design variables, in the model's argument order."""
@@ -83,31 +83,33 @@ def performance(a, zeta_a, alpha_m, alpha_f, nu_zeta=0.7, zeta_L=0.0):
     return min_damping_ratio(M, C, K), stroke_r_per_degree(M, C, K)
 
 
+def s2_quantities(fixed=None, nu_zeta=0.7, zeta_L=0.0) -> dict:
+    """The S2 vocabulary of :func:`rotorabs.design.named_problem`: ``min_damping_ratio`` and
+    ``absorber_stroke_per_lag_degree`` (R/deg) as batched functions of a population of the free
+    variables, ``fixed`` (a mapping) holding the others of :data:`VARIABLES` at values."""
+    fixed = dict(fixed or {})
+
+    def matrices(population):
+        full = {**fixed, **population}
+        return model.matrices(*(full[v] for v in VARIABLES), nu_zeta, zeta_L)
+
+    return {"min_damping_ratio": lambda population: min_damping_ratio(*matrices(population)),
+            "absorber_stroke_per_lag_degree": lambda population: stroke_r_per_degree(*matrices(population))}
+
+
 def s2_problem(bounds=None, fixed=None, stroke_limit=STROKE_LIMIT, nu_zeta=0.7, zeta_L=0.0) -> design.Problem:
     """The S2 design problem: maximise ``min_damping_ratio`` with the stroke at most ``stroke_limit``.
 
     ``bounds`` maps free variables to ``(lower, upper)`` (default :data:`BOUNDS`), ``fixed``
     holds the others at values; together they name each of :data:`VARIABLES` once.
     ``stroke_limit`` in R per degree of lag amplitude (``np.inf``: no limit). The constraint
-    is named ``absorber_stroke_per_lag_degree``.
+    is named ``absorber_stroke_per_lag_degree`` (:func:`s2_quantities`).
     """
     bounds = dict(BOUNDS if bounds is None else bounds)
-    fixed = dict(fixed or {})
-    if sorted([*bounds, *fixed]) != sorted(VARIABLES):
+    if sorted([*bounds, *(fixed or {})]) != sorted(VARIABLES):
         raise ValueError(f"bounds and fixed must name each of {VARIABLES} once")
-
-    def matrices(population):
-        full = {**fixed, **population}
-        return model.matrices(*(full[v] for v in VARIABLES), nu_zeta, zeta_L)
-
-    return design.Problem(
-        variables=bounds,
-        objective=lambda population: min_damping_ratio(*matrices(population)),
-        constraints=(design.Constraint("absorber_stroke_per_lag_degree",
-                                       lambda population: stroke_r_per_degree(*matrices(population)),
-                                       upper=stroke_limit),),
-        maximise=True,
-    )
+    return design.named_problem(bounds, s2_quantities(fixed, nu_zeta, zeta_L), "min_damping_ratio",
+                                constraints={"absorber_stroke_per_lag_degree": {"upper": stroke_limit}})
 
 
 def thesis_designs(thesis_claims, nu_zeta=0.7, zeta_L=0.0) -> pd.DataFrame:
@@ -222,10 +224,10 @@ def pareto_fronts(thesis_claims, *, stroke_limits=(0.0075, 0.01, 0.0125, 0.015, 
 
     * Over ``(stroke_limit, alpha_m_limit)`` (ascending): the epsilon-constraint front, the
       best design with the stroke (R per degree of lag amplitude) and ``alpha_m`` at most the
-      limits, over :data:`BOUNDS` otherwise (:func:`rotorabs.design.epsilon_sweep`; ``seed``,
-      ``restarts``, ``tol`` (relative, of the refining evolutions) and ``solve_options`` go
-      to :func:`rotorabs.design.solve`, the thesis designs are among the starts); NaN where
-      no design meets the limits.
+      limits, over :data:`BOUNDS` otherwise (:func:`rotorabs.design.epsilon_sweep`, which takes
+      ``passes`` from ``solve_options``; ``seed``, ``restarts``, ``tol`` (relative, of the
+      refining evolutions) and the other ``solve_options`` go to :func:`rotorabs.design.solve`,
+      the thesis designs are among the starts); NaN where no design meets the limits.
     * Over ``thesis_case``: the thesis designs (:func:`thesis_designs`) placed on it, and
       ``thesis_front_min_damping_ratio``, the front at the largest grid limits not above
       the design's stroke and mass (a lower bound of the front at the design itself).

@@ -154,7 +154,7 @@ def identify_nu_zeta(cases: pd.DataFrame, bounds=(0.6, 0.85)) -> float:
 def table_5_3(cases: pd.DataFrame, nu_zeta: dict[str, float]) -> xr.Dataset:
     """Rigid-blade lag damping at ``alpha_f = 1`` for the Table 5-3 cases at several ``nu_zeta``.
 
-    ``nu_zeta`` maps a role (e.g. ``thesis_chapter_2``, ``justified``) to a
+    ``nu_zeta`` maps a role (e.g. ``scored``, ``justified``) to a
     value in /rev. Dimensions ``case`` and ``nu_zeta``; variables ``computed``
     and ``thesis`` (damping ratios, fractions of critical: the thesis' percentages / 100),
     ``difference`` (computed - thesis, fraction) and ``nu_zeta_role``.
@@ -183,17 +183,18 @@ def table_5_3(cases: pd.DataFrame, nu_zeta: dict[str, float]) -> xr.Dataset:
     return xr.Dataset(data, coords=coords)
 
 
-def table_5_3_study(thesis_claims, nu_zeta_chapter_2: float = 0.7,
-                    bounds=(0.6, 0.85)) -> xr.Dataset:
-    """Table 5-3 rigid column at the Chapter-2 ``nu_zeta`` and at the identified one.
+def table_5_3_study(thesis_claims, nu_zeta: float = 0.7, bounds=(0.6, 0.85)) -> xr.Dataset:
+    """Table 5-3 rigid column at the scored ``nu_zeta`` and at the least-squares one.
 
-    The identified value (:func:`identify_nu_zeta`) stands for the first lag
-    frequency of the thesis' elastic BO-105-type blade, which Table 5-3 compares
-    against and which the thesis does not print. ``thesis_claims``: the claims CSV path or frame.
+    ``nu_zeta`` (/rev) is the lag frequency the Table 5-3 claims are scored at (role ``scored``): the
+    Chapter-2 value 0.7 as stated; the reconciled scenario sets the value identified on part of the
+    table (:mod:`rotorabs.studies.identify_s2`). The least-squares value over all 27 rows
+    (:func:`identify_nu_zeta`, role ``justified``) stands for the first lag frequency of the thesis'
+    elastic BO-105-type blade, which the thesis does not print; S5 takes its root offset from it.
+    ``thesis_claims``: the claims CSV path or frame.
     """
     cases = table_5_3_cases(thesis_claims)
-    nu = {"thesis_chapter_2": nu_zeta_chapter_2, "justified": identify_nu_zeta(cases, bounds)}
-    return table_5_3(cases, nu)
+    return table_5_3(cases, {"scored": nu_zeta, "justified": identify_nu_zeta(cases, bounds)})
 
 
 def table_5_3_frame(table: xr.Dataset) -> pd.DataFrame:
@@ -210,9 +211,9 @@ def table_5_3_frame(table: xr.Dataset) -> pd.DataFrame:
 def claims(modal: xr.Dataset, amplitude: xr.Dataset, table: xr.Dataset, thesis_claims) -> pd.DataFrame:
     """The S2 rows of the thesis claims, each computed from the S2 datasets.
 
-    ``table`` is the :func:`table_5_3` dataset; its Table 5-3 rows are taken at
-    the ``nu_zeta`` marked ``justified`` (``nu_zeta_role``), with the value at
-    the thesis' Chapter-2 ``nu_zeta = 0.7`` in the note. ``thesis_claims``: the claims CSV path or frame.
+    ``table`` is the :func:`table_5_3_study` dataset; its Table 5-3 rows are taken at
+    the ``nu_zeta`` marked ``scored`` (``nu_zeta_role``), with the value at
+    the least-squares ``nu_zeta`` of all rows in the note. ``thesis_claims``: the claims CSV path or frame.
     """
     thesis_claims = load_thesis_claims(thesis_claims)
     rows = []
@@ -241,13 +242,12 @@ def claims(modal: xr.Dataset, amplitude: xr.Dataset, table: xr.Dataset, thesis_c
         rows.append(claim_row(cid, thesis_value(thesis_claims, cid), value, "%R/deg",
                               note="over the modal grid's a, zeta_a, alpha_m and alpha_f range"))
     role = table["nu_zeta_role"].values.tolist()
-    justified = table.isel(nu_zeta=role.index("justified"))
-    nu_j = float(justified["nu_zeta"])
-    at_07 = table.sel(nu_zeta=0.7) if 0.7 in table["nu_zeta"].values else None
+    scored = table.isel(nu_zeta=role.index("scored"))
+    nu_s = float(scored["nu_zeta"])
+    nu_j = float(table["nu_zeta"][role.index("justified")])
     for i, cid in enumerate(table["case"].values):
-        note = f"nu_zeta = {nu_j:.4f} /rev (justified value)"
-        if at_07 is not None:
-            note += f"; at nu_zeta = 0.7: {100 * float(at_07['computed'][i]):.2f} %"
-        rows.append(claim_row(str(cid), thesis_value(thesis_claims, str(cid)), 100 * float(justified["computed"][i]),
+        note = (f"nu_zeta = {nu_s:.4f} /rev (s2.table_5_3.nu_zeta); at the least-squares nu_zeta of all 27 rows, "
+                f"{nu_j:.4f} /rev: {100 * float(table['computed'][i, role.index('justified')]):.2f} %")
+        rows.append(claim_row(str(cid), thesis_value(thesis_claims, str(cid)), 100 * float(scored["computed"][i]),
                               "%", tolerance=0.3, note=note + "; tolerance 0.3 points as in the issue"))
     return study_table(rows, thesis_claims, "S2")

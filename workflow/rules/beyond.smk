@@ -4,6 +4,7 @@ BEYOND = config["beyond"]
 BEYOND_DATA = {"hammond": "results/beyond/hammond_stability.nc",
                "design": "results/beyond/absorber_design.nc",
                "design_fronts": "results/beyond/absorber_design_fronts.nc",
+               "ground_resonance_design": "results/beyond/ground_resonance_design.nc",
                "failures": "results/beyond/failed_absorber_stability.nc",
                "spread": "results/beyond/absorber_spread.nc",
                "articulated_map": "results/beyond/articulated_absorber_map.nc",
@@ -15,6 +16,7 @@ BEYOND_DATA = {"hammond": "results/beyond/hammond_stability.nc",
 BEYOND_FIGURE_DATA = {
     "beyond_hammond": {"hammond": BEYOND_DATA["hammond"]},
     "beyond_design": {"design": BEYOND_DATA["design"], "fronts": BEYOND_DATA["design_fronts"]},
+    "beyond_ground_resonance_design": {"ground_resonance": BEYOND_DATA["ground_resonance_design"]},
     "beyond_failures": {"failures": BEYOND_DATA["failures"], "spread": BEYOND_DATA["spread"]},
     "beyond_articulated": {"map": BEYOND_DATA["articulated_map"],
                            "minimum_mass": BEYOND_DATA["articulated_minimum_mass"]},
@@ -33,6 +35,12 @@ BEYOND_TABLES = [
                  "stroke limit of 0.02 R per degree of lag (S2 rigid blade), against the best thesis design",
                  f"{BEYOND_DATA['design']}, {BEYOND_DATA['design_fronts']}",
                  "rotorabs.studies.beyond_design.findings", reference="design", fronts="design_fronts"),
+    report_table("beyond-ground-resonance-design-findings", "beyond_ground_resonance_design_findings",
+                 "Beyond the thesis: the absorber that maximises the ground-resonance margin (smallest decay rate over "
+                 "the lag/roll coalescence window, S3 AFDD rotor-body model) under absorber mass limits, against the "
+                 "best Table 3-5 case of no more mass",
+                 BEYOND_DATA["ground_resonance_design"], "rotorabs.studies.beyond_ground_resonance_design.findings",
+                 ds="ground_resonance_design"),
     report_table("beyond-failures-findings", "beyond_failures_findings",
                  "Beyond the thesis: the AFDD rotor with one failed absorber (which failures bring ground resonance "
                  "back, by how much, where; the 1/rev imbalance) and with a manufacturing spread of the absorbers",
@@ -60,6 +68,7 @@ BEYOND_TABLES = [
                  flight="harvesting_flight", s7_energy="s7_energy"),
 ]
 BEYOND_SOLVER = solver("rotorabs.studies.beyond_hammond", "rotorabs.studies.beyond_design",
+                       "rotorabs.studies.beyond_ground_resonance_design",
                        "rotorabs.studies.beyond_failures",
                        "rotorabs.studies.beyond_articulated", "rotorabs.studies.beyond_vibration",
                        "rotorabs.studies.beyond_spinup",
@@ -124,6 +133,30 @@ rule beyond_design_fronts:
         "results/logs/beyond_design_fronts.log",
     benchmark:
         "results/benchmarks/beyond_design_fronts.tsv"
+    priority: BEFORE_FIGURES
+    conda:
+        ENV
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule beyond_ground_resonance_design:
+    """The S3 absorber with the largest ground-resonance margin per absorber-mass limit, the Table 3-5 cases placed."""
+    input:
+        rotor=ROTORS["afdd"],
+    output:
+        BEYOND_DATA["ground_resonance_design"],
+    params:
+        function="rotorabs.studies.beyond_ground_resonance_design.ground_resonance_design",
+        kwargs=plain({**BEYOND["design"]["ground_resonance"], "thesis_cases": S3["grid"],
+                      **{k: S3[k] for k in ("tuning_rpm", "label_rpm")}}),
+        title="Beyond the thesis: absorber design maximising the ground-resonance margin under absorber mass "
+              "limits (S3 rotor-body model, AFDD rotor)",
+        solver=solver("rotorabs.studies.beyond_ground_resonance_design"),
+    log:
+        "results/logs/beyond_ground_resonance_design.log",
+    benchmark:
+        "results/benchmarks/beyond_ground_resonance_design.tsv"
     priority: BEFORE_FIGURES
     conda:
         ENV
@@ -315,6 +348,7 @@ rule beyond_tables:
         hammond=BEYOND_DATA["hammond"],
         design=BEYOND_DATA["design"],
         design_fronts=BEYOND_DATA["design_fronts"],
+        ground_resonance_design=BEYOND_DATA["ground_resonance_design"],
         failures=BEYOND_DATA["failures"],
         spread=BEYOND_DATA["spread"],
         articulated_map=BEYOND_DATA["articulated_map"],

@@ -3,7 +3,7 @@
 # (byte-stable on unchanged results).
 PUBLISH_DIR = "results/publish"
 PUBLISH_DATASETS = sorted(t for t in STUDY_TARGETS if t.endswith(".nc"))
-PUBLISH_EXTRAS = ["results/report/claims.csv"]
+PUBLISH_EXTRAS = ["results/report/claims.csv", *([SCENARIO_SCORECARD] if SCENARIO_TABLES else [])]
 PUBLISH_TARGETS = [
     *[f"{PUBLISH_DIR}/{Path(p).parent.name}/{Path(p).name}" for p in PUBLISH_DATASETS],
     *[f"{PUBLISH_DIR}/{Path(p).name}" for p in PUBLISH_EXTRAS],

@@ -52,6 +52,7 @@ rule report:
         rotors=list(ROTORS.values()),
         datasets=list(REPORT_DATASETS.values()),
         templates=[repo_file(p) for p in REPORT_TEMPLATES],
+        scenario_counts=[SCENARIO_COUNTS] if SCENARIO_TABLES else [],
     output:
         html=REPORT_TARGETS[0],
         pages=REPORT_PAGES[1:],
@@ -61,7 +62,7 @@ rule report:
         claims=REPORT_CLAIMS,
         rotors=ROTORS,
         datasets=REPORT_DATASETS,
-        solver=solver("rotorabs.report"),
+        solver=solver("rotorabs.report", "rotorabs.scenarios"),
     log:
         "results/logs/report.log",
     benchmark:

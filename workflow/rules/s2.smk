@@ -9,7 +9,7 @@ figure_families("s2", S2_FIGURE_DATA.get, lambda c: {k: c["s2"][k] for k in ("nu
 REPORT_CLAIMS["S2"] = "results/tables/claims_s2.csv"
 S2_TABLES = [
     report_table("5-3", "table_5-3", "Table 5-3, rigid-blade column: lag-mode damping (% critical) at alpha_f = 1, "
-                 "at the Chapter-2 and the justified nu_zeta", S2_DATA["table_5-3"],
+                 "at the scored nu_zeta (s2.table_5_3.nu_zeta) and the least-squares one of all rows", S2_DATA["table_5-3"],
                  "rotorabs.studies.s2.table_5_3_frame", table="table"),
     report_table("s2_nu_zeta_identification", "s2_nu_zeta_identification",
                  "Table 5-3 rigid column: nu_zeta identified on the odd rows (fitted) and tested on the even rows "
@@ -81,14 +81,14 @@ rule s2_amplitude_1rev:
 
 
 rule s2_table_5_3:
-    """Rigid-blade column of thesis Table 5-3 at the Chapter-2 and the least-squares nu_zeta."""
+    """Rigid-blade column of thesis Table 5-3 at the scored nu_zeta and the least-squares one of all rows."""
     input:
         thesis_claims=THESIS_CLAIMS,
     output:
         S2_DATA["table_5-3"],
     params:
         function="rotorabs.studies.s2.table_5_3_study",
-        kwargs=plain({"nu_zeta_chapter_2": S2["table_5_3"]["nu_zeta_chapter_2"],
+        kwargs=plain({"nu_zeta": S2["table_5_3"]["nu_zeta"],
                       "bounds": S2["table_5_3"]["identify_bounds"]}),
         title="S2 rigid-blade column of thesis Table 5-3 (alpha_f = 1, 27 cases)",
         solver=S2_SOLVER,

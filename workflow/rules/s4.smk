@@ -1,13 +1,18 @@
 # Study S4 (thesis Chapter 4): radial absorber vs embedded chordwise damper on the 2-dof rigid blade.
 S4 = config["s4"]
 S4_SOLVER = solver("rotorabs.studies.s4")
-S4_DATA = {"comparison": "results/s4/s4_comparison.nc", "sensitivity": "results/s4/s4_sensitivity.nc"}
+S4_DATA = {"comparison": "results/s4/s4_comparison.nc", "sensitivity": "results/s4/s4_sensitivity.nc",
+           "identification": "results/s4/s4_chordwise_identification.nc"}
 figure_families("s4", lambda family: {"comparison": S4_DATA["comparison"]}, lambda c: c["s4"])
 REPORT_CLAIMS["S4"] = "results/tables/claims_s4.csv"
 S4_TABLES = [
     report_table("s4_sensitivity", "s4_sensitivity", "S4: chordwise maxima (and the radial one) vs the unstated "
                  "hinge offset e and damper offset c_a", S4_DATA["sensitivity"],
                  "rotorabs.studies.s4.sensitivity_frame", sensitivity="sensitivity"),
+    report_table("s4_chordwise_identification", "s4_chordwise_identification",
+                 "S4 chordwise maxima: each unstated input fitted on a = 0.5 and tested on a = 0.3, 0.7 (lag-mode "
+                 "damping in % critical)", S4_DATA["identification"],
+                 "rotorabs.studies.identify_s4.validation_frame", identification="identification"),
     table("rotorabs.studies.s4.claims", REPORT_CLAIMS["S4"], comparison_ds="comparison",
           sensitivity_ds="sensitivity", thesis_claims="thesis_claims"),
 ]
@@ -26,6 +31,28 @@ rule s4_comparison:
         "results/logs/s4_comparison.log",
     benchmark:
         "results/benchmarks/s4_comparison.tsv"
+    priority: BEFORE_FIGURES
+    conda:
+        ENV
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s4_identify_chordwise:
+    """Which unstated input explains the chordwise maxima: each candidate fitted on a = 0.5, tested on a = 0.3, 0.7."""
+    input:
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        S4_DATA["identification"],
+    params:
+        function="rotorabs.studies.identify_s4.study",
+        kwargs=plain(S4["identification"]),
+        title="S4 chordwise maxima: unstated inputs identified on a = 0.5, validated on a = 0.3 and 0.7",
+        solver=solver("rotorabs.studies.identify_s4"),
+    log:
+        "results/logs/s4_identify_chordwise.log",
+    benchmark:
+        "results/benchmarks/s4_identify_chordwise.tsv"
     priority: BEFORE_FIGURES
     conda:
         ENV
@@ -54,7 +81,7 @@ rule s4_sensitivity:
 
 
 rule s4_tables:
-    """The S4 sensitivity table and the S4 claims, as CSV and Markdown."""
+    """The S4 sensitivity and identification tables and the S4 claims, as CSV and Markdown."""
     input:
         **S4_DATA,
         thesis_claims=THESIS_CLAIMS,
@@ -62,7 +89,7 @@ rule s4_tables:
         table_outputs(S4_TABLES, "S4"),
     params:
         tables=S4_TABLES,
-        solver=S4_SOLVER,
+        solver=solver("rotorabs.studies.s4", "rotorabs.studies.identify_s4"),
     log:
         "results/logs/s4_tables.log",
     benchmark:

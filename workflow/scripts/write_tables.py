@@ -4,4 +4,4 @@ from rotorabs.jobs import start_log, write_tables
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 start_log(sm.log[0])
-write_tables(sm.params.tables, dict(sm.input.items()))
+write_tables(sm.params.tables, dict(sm.input.items()), list(sm.output))

@@ -1,0 +1,68 @@
+# The reconciled scenario: the inputs the thesis leaves unstated, each identified on some thesis claims
+# and validated on others (rotorabs.identify), merged onto the run's configuration. The workflow runs the
+# thesis studies it changes under results/reconciled/ beside the stated run (workflow/scenario.smk), and
+# the scorecard gives every claim its status in both (results/tables/scorecard_scenarios.csv).
+# Schema: config/schema/scenario.schema.yaml. Each value is the identification job's result, rounded to
+# the digits its uncertainty supports; tests/test_scenarios.py re-runs the identification and checks it.
+description: >-
+  Inputs the thesis does not state, identified on part of its claims and validated on the rest.
+
+identified:
+  - key: s2.table_5_3.nu_zeta
+    value: 0.70724
+    uncertainty: 0.00458
+    unit: "1"
+    identified_by: rule s2_identify_nu_zeta, results/s2/s2_nu_zeta_identification.nc
+    note: >-
+      the rigid-blade lag frequency (/rev) behind Table 5-3, which compares the rigid blade with the
+      elastic BO-105-type blade whose first lag frequency the thesis does not print; fitted on the odd
+      printed rows, tested on the even rows
+    fitted:
+      - S2.table5-3.rigid.a=0.3.zeta_a=0.3.alpha_m=0.01
+      - S2.table5-3.rigid.a=0.3.zeta_a=0.3.alpha_m=0.05
+      - S2.table5-3.rigid.a=0.5.zeta_a=0.3.alpha_m=0.03
+      - S2.table5-3.rigid.a=0.7.zeta_a=0.3.alpha_m=0.01
+      - S2.table5-3.rigid.a=0.7.zeta_a=0.3.alpha_m=0.05
+      - S2.table5-3.rigid.a=0.3.zeta_a=0.5.alpha_m=0.03
+      - S2.table5-3.rigid.a=0.5.zeta_a=0.5.alpha_m=0.01
+      - S2.table5-3.rigid.a=0.5.zeta_a=0.5.alpha_m=0.05
+      - S2.table5-3.rigid.a=0.7.zeta_a=0.5.alpha_m=0.03
+      - S2.table5-3.rigid.a=0.3.zeta_a=0.7.alpha_m=0.01
+      - S2.table5-3.rigid.a=0.3.zeta_a=0.7.alpha_m=0.05
+      - S2.table5-3.rigid.a=0.5.zeta_a=0.7.alpha_m=0.03
+      - S2.table5-3.rigid.a=0.7.zeta_a=0.7.alpha_m=0.01
+      - S2.table5-3.rigid.a=0.7.zeta_a=0.7.alpha_m=0.05
+    validation:
+      - S2.table5-3.rigid.a=0.3.zeta_a=0.3.alpha_m=0.03
+      - S2.table5-3.rigid.a=0.5.zeta_a=0.3.alpha_m=0.01
+      - S2.table5-3.rigid.a=0.5.zeta_a=0.3.alpha_m=0.05
+      - S2.table5-3.rigid.a=0.7.zeta_a=0.3.alpha_m=0.03
+      - S2.table5-3.rigid.a=0.3.zeta_a=0.5.alpha_m=0.01
+      - S2.table5-3.rigid.a=0.3.zeta_a=0.5.alpha_m=0.05
+      - S2.table5-3.rigid.a=0.5.zeta_a=0.5.alpha_m=0.03
+      - S2.table5-3.rigid.a=0.7.zeta_a=0.5.alpha_m=0.01
+      - S2.table5-3.rigid.a=0.7.zeta_a=0.5.alpha_m=0.05
+      - S2.table5-3.rigid.a=0.3.zeta_a=0.7.alpha_m=0.03
+      - S2.table5-3.rigid.a=0.5.zeta_a=0.7.alpha_m=0.01
+      - S2.table5-3.rigid.a=0.5.zeta_a=0.7.alpha_m=0.05
+      - S2.table5-3.rigid.a=0.7.zeta_a=0.7.alpha_m=0.03
+  - key: s4.e
+    value: 0.00445
+    uncertainty: 0.00061
+    unit: "1"
+    identified_by: rule s4_identify_chordwise, results/s4/s4_chordwise_identification.nc (candidate e)
+    note: >-
+      the lag hinge offset / R of the Chapter-4 rigid blade (Chapter 4 states none; e = 0 as stated):
+      of the four candidate inputs only e reproduces the other two maxima to their printed digits
+    fitted:
+      - S4.chordwise_max.a=0.5
+    validation:
+      - S4.chordwise_max.a=0.3
+      - S4.chordwise_max.a=0.7
+
+overlay:
+  s4:
+    e: 0.00445
+  s2:
+    table_5_3:
+      nu_zeta: 0.70724

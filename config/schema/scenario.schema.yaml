@@ -1,0 +1,29 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: rotorabs input scenario (config/scenarios/<name>.yaml)
+description: >-
+  Another set of inputs for the thesis studies, run beside the stated one (results/<name>/...). Each
+  identified input names where it goes in the configuration, its value and standard uncertainty, the
+  job that identified it and the thesis claims it was fitted to and those that test it (disjoint).
+  The overlay (merged onto the run's configuration) is then checked against the study-matrix schema.
+type: object
+additionalProperties: false
+required: [description, identified, overlay]
+properties:
+  description: {type: string, minLength: 1}
+  identified:
+    type: array
+    minItems: 1
+    items:
+      type: object
+      additionalProperties: false
+      required: [key, value, uncertainty, unit, identified_by, fitted, validation]
+      properties:
+        key: {type: string, pattern: "^[a-z0-9_]+(\\.[a-z0-9_]+)+$"}   # dotted path in the configuration
+        value: {type: number}
+        uncertainty: {type: number, exclusiveMinimum: 0}              # standard uncertainty, same unit
+        unit: {type: string, minLength: 1}                            # UDUNITS
+        identified_by: {type: string, minLength: 1}                   # the rule and dataset that identified it
+        fitted: {type: array, minItems: 1, items: {type: string, minLength: 1}, uniqueItems: true}
+        validation: {type: array, items: {type: string, minLength: 1}, uniqueItems: true}
+        note: {type: string}
+  overlay: {type: object, minProperties: 1}

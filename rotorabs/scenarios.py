@@ -1,0 +1,110 @@
+"""Input scenarios: another set of inputs for the thesis studies, run beside the stated inputs.
+
+The stated scenario is the run's configuration: the thesis' inputs, and where the thesis states
+none, the documented assumptions (docs/assumptions.md). A named scenario (configuration
+``scenarios: {<name>: {file: ...}}``) is a YAML file (schema ``config/schema/scenario.schema.yaml``):
+
+* ``description``: what the scenario changes and why;
+* ``identified``: each input the thesis leaves unstated and an identification job found, with its
+  configuration key (dotted path), value, standard uncertainty, unit, the rule and dataset that
+  identified it, the claim ids it was ``fitted`` to and the disjoint claim ids that then test it
+  (``validation``); only the second kind can count as reproduced;
+* ``overlay``: a configuration overlay merged onto the run's configuration.
+
+:func:`load` reads and checks a scenario: schema, every identified key present in the merged
+configuration with exactly the identified value, no claim both fitted (by any input) and validation, the merged
+configuration valid (:func:`rotorabs.config.validate`). The workflow runs the thesis studies of a
+scenario under ``results/<name>/`` (``workflow/scenario.smk``); :func:`status_in` gives each
+claim's status in it for the scorecard (:func:`rotorabs.report.scenario_scorecard_frame`).
+Only the standard library, PyYAML and jsonschema are imported (the workflow plans with it).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from rotorabs import config as config_files
+
+SCENARIO_SCHEMA = Path("config") / "schema" / "scenario.schema.yaml"
+"""The schema of scenario files, relative to the repository."""
+
+FITTED, REPRODUCED_ON_VALIDATION = "fitted", "reproduced on validation"
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A checked scenario: its name, file, description, identified inputs and merged configuration."""
+
+    name: str
+    file: str
+    description: str
+    identified: tuple[dict, ...]
+    config: dict
+
+    @property
+    def fitted_ids(self) -> set[str]:
+        return {cid for entry in self.identified for cid in entry["fitted"]}
+
+    @property
+    def validation_ids(self) -> set[str]:
+        return {cid for entry in self.identified for cid in entry["validation"]}
+
+
+def _at(config: dict, key: str):
+    node = config
+    for part in key.split("."):
+        if not isinstance(node, dict) or part not in node:
+            raise KeyError(part)
+        node = node[part]
+    return node
+
+
+def load(name: str, file, run_config: dict, base) -> Scenario:
+    """The scenario ``name`` from ``file`` (relative to ``base``, the repository) with its overlay merged
+    onto ``run_config`` (already validated; its own ``scenarios`` are dropped: a scenario has none).
+    Raises :class:`rotorabs.config.ConfigError` listing every problem."""
+    base = Path(base)
+    path = base / file
+    what = f"scenario {name} ({file})"
+    data = config_files.read_yaml(path, "scenario file")
+    problems = config_files.schema_problems(data, base / SCENARIO_SCHEMA, what)
+    if problems:
+        raise config_files.ConfigError(f"invalid {what}; nothing was run:\n" + "\n".join(problems))
+    merged = config_files.merge({**run_config, "scenarios": {}}, data["overlay"])
+    merged = config_files.validate(merged, base, what=f"configuration of {what}")
+    for i, entry in enumerate(data["identified"]):
+        where = f"  {what}: identified[{i}] ({entry['key']})"
+        try:
+            value = _at(merged, entry["key"])
+        except KeyError as missing:
+            problems.append(f"{where}: the configuration has no key {missing}")
+            continue
+        if value != entry["value"]:
+            problems.append(f"{where}: the overlay sets {value!r}, the identified value is {entry['value']!r}")
+    fitted = {cid for entry in data["identified"] for cid in entry["fitted"]}
+    for i, entry in enumerate(data["identified"]):
+        both = sorted(fitted & set(entry["validation"]))
+        if both:
+            problems.append(f"  {what}: identified[{i}] ({entry['key']}): claims both fitted (by this or another "
+                            f"identified input) and validation: {both}")
+    if problems:
+        raise config_files.ConfigError(f"invalid {what}; nothing was run:\n" + "\n".join(problems))
+    return Scenario(name, str(file), data["description"], tuple(data["identified"]), merged)
+
+
+def identified(file) -> tuple[dict, ...]:
+    """The identified inputs of the scenario file ``file`` as written (:func:`load` checks them)."""
+    return tuple(config_files.read_yaml(file, "scenario file")["identified"])
+
+
+def status_in(claim_id: str, status: str, identified_inputs) -> str:
+    """A claim's status in a scenario with ``identified_inputs`` (:attr:`Scenario.identified`):
+    ``fitted`` if an identified input was fitted to it, else its computed ``status`` (``reproduced``,
+    ``differs``, ``not covered``), with ``reproduced`` named ``reproduced on validation`` for a claim
+    an identified input is validated on."""
+    if any(claim_id in entry["fitted"] for entry in identified_inputs):
+        return FITTED
+    if status == "reproduced" and any(claim_id in entry["validation"] for entry in identified_inputs):
+        return REPRODUCED_ON_VALIDATION
+    return status

@@ -1,0 +1,248 @@
+"""Beyond the thesis: design of the radial absorber for the ground-resonance margin on the S3 model.
+
+The model is the 8-degree-of-freedom multiblade rotor-body system of Chapter 3
+(:mod:`rotorabs.models.ground_resonance`, AFDD rotor, :mod:`rotorabs.studies.s3`):
+nondimensional time ``psi = Omega t``, eigenvalues ``s`` in 1/rev, decay rates
+``-Re(s) Omega`` in 1/s (negative: unstable). Design variables: ``a`` (absorber distance
+from the hinge / ``(R - e)``), ``zeta_a`` (absorber damping ratio) and ``alpha_m``
+(``3 alpha_m = m_a (R - e)^2 / I_beta``); the spring is tuned as in S3, ``alpha_f = 1`` at
+``tuning_rpm`` (thesis Eq. 3.84), so ``alpha_f`` varies with the rotor speed and the absorber
+diverges statically above :func:`rotorabs.models.ground_resonance.divergence_rpm` (those
+speeds are left out, as S3 masks them).
+
+The vocabulary of objectives and constraints (:data:`QUANTITIES`, resolved by
+:func:`rotorabs.design.named_problem`):
+
+* ``ground_resonance_margin`` (1/s): the smallest decay rate of the eight rotor-body modes
+  over the design's RPM grid, as S3's stability table takes it;
+* ``min_damping_ratio`` (1): the smallest fixed-frame modal damping ratio ``-Re s / |s|``
+  at ``design_rpm`` (the lag damping at the design point);
+* ``alpha_m`` (1), the absorber mass budget, as a constraint (it narrows the bounds).
+
+The 1/rev absorber stroke is not in the vocabulary: the S3 model is an eigen-analysis of the
+rotor-body system with no lag forcing (the stroke per degree of lag is the S2 study's,
+:mod:`rotorabs.studies.beyond_design`). A whole population over the RPM grid is one batched
+eigen-analysis (no per-design loop).
+
+:func:`ground_resonance_design` sweeps the objective against the upper limit of ``alpha_m``
+(epsilon constraints, :func:`rotorabs.design.epsilon_sweep`), places the Table 3-5 cases on the
+front with their values from the plain S3 study (:func:`rotorabs.studies.s3.rpm_sweep`), and
+re-runs the plain study at every front design; :func:`findings` states the gain over the best
+thesis case of no more absorber mass.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from rotorabs import design, linear
+from rotorabs.claims import significant
+from rotorabs.datasets import variable
+from rotorabs.models import ground_resonance as model
+from rotorabs.studies import s3
+from rotorabs.studies.grid import labelled_coordinate
+
+__all__ = ["VARIABLES", "QUANTITY_ATTRS", "OBJECTIVES", "CONSTRAINTS", "DEFAULT_OBJECTIVE", "quantities", "gr_problem",
+           "plain_quantities", "ground_resonance_design", "findings"]
+
+VARIABLES = ("a", "zeta_a", "alpha_m")
+"""The S3 design variables, in the order of :func:`rotorabs.studies.s3.rpm_sweep`'s arguments."""
+VARIABLE_ATTRS = {"a": ("1", "absorber distance from the flap hinge / (R - e)"),
+                  "zeta_a": ("1", "absorber damping ratio"),
+                  "alpha_m": ("1", "absorber mass ratio, 3 alpha_m = m_a (R - e)^2 / I_beta")}
+QUANTITY_ATTRS = {
+    "ground_resonance_margin": ("s-1", "smallest modal decay rate -Re(s) Omega over the design rpm grid "
+                                       "(negative: unstable)"),
+    "min_damping_ratio": ("1", "smallest fixed-frame modal damping ratio at the design rotor speed"),
+}
+"""Units and long names of the quantities of :func:`quantities`."""
+OBJECTIVES = tuple(QUANTITY_ATTRS)
+"""Names an objective may take."""
+CONSTRAINTS = (*QUANTITY_ATTRS, "alpha_m")
+"""Names a constraint may take (``alpha_m``: the absorber mass budget, a bound)."""
+DEFAULT_OBJECTIVE = {"name": "ground_resonance_margin", "sense": "maximise"}
+"""The objective of :func:`ground_resonance_design` unless given."""
+
+
+def _eigenvalues(values: dict, rpm, tuning_rpm, population):
+    """Eigenvalues (1/rev) ``(n_pop, n_rpm, 16)`` of a population over ``rpm`` (RPM array), one batched
+    eigen-analysis, and the absorber's static-divergence flags ``(n_rpm,)``."""
+    params = model.rotor_parameters(values, rpm)
+    alpha_f, diverged = model.absorber_frequency_ratio(values, rpm, tuning_rpm)
+    params.update({v: np.asarray(population[v], dtype=float)[:, None] for v in VARIABLES},
+                  alpha_f=np.nan_to_num(alpha_f))  # diverged speeds are dropped by the callers
+    return np.linalg.eigvals(linear.state_matrix(*model.matrices(params))), diverged
+
+
+def quantities(rotor, rpm, *, design_rpm=720.0, tuning_rpm=750.0) -> dict:
+    """The vocabulary: name -> batched function of a population (:data:`VARIABLES` -> ``(n_pop,)``).
+
+    ``ground_resonance_margin`` over the ascending ``rpm`` (RPM) where the absorber has not
+    diverged, in 1/s; ``min_damping_ratio`` at ``design_rpm`` (RPM). ``rotor`` as in
+    :func:`rotorabs.studies.s3.rpm_sweep`.
+    """
+    values = s3._values(rotor)
+    rpm = np.asarray(rpm, dtype=float)
+    kept = rpm[~model.absorber_frequency_ratio(values, rpm, tuning_rpm)[1]]
+    omega = kept * np.pi / 30
+
+    def margin(population):
+        s, _ = _eigenvalues(values, kept, tuning_rpm, population)
+        return (-s.real * omega[:, None]).min(axis=(-2, -1))
+
+    def damping(population):
+        s, diverged = _eigenvalues(values, np.array([float(design_rpm)]), tuning_rpm, population)
+        if diverged.any():
+            raise ValueError(f"the absorber tuned at {tuning_rpm:g} RPM has diverged at design_rpm {design_rpm:g}")
+        return (-s.real / np.abs(s)).min(axis=(-2, -1))
+
+    return {"ground_resonance_margin": margin, "min_damping_ratio": damping}
+
+
+def gr_problem(rotor, rpm, bounds, *, objective="ground_resonance_margin", sense="maximise", constraints=None,
+               design_rpm=720.0, tuning_rpm=750.0) -> design.Problem:
+    """The S3 design problem named by the vocabulary (:func:`quantities`, :data:`CONSTRAINTS`).
+
+    ``bounds``: ``(lower, upper)`` of each of :data:`VARIABLES`; ``objective``, ``sense``,
+    ``constraints`` (name -> ``{lower, upper}``) as in :func:`rotorabs.design.named_problem`,
+    which refuses an unknown name with the allowed ones.
+    """
+    if sorted(bounds) != sorted(VARIABLES):
+        raise ValueError(f"bounds must name each of {VARIABLES} once, not {sorted(bounds)}")
+    return design.named_problem({v: tuple(bounds[v]) for v in VARIABLES},
+                                quantities(rotor, rpm, design_rpm=design_rpm, tuning_rpm=tuning_rpm),
+                                objective, sense=sense, constraints=constraints)
+
+
+def plain_quantities(rotor, rpm, designs: pd.DataFrame, *, design_rpm=720.0, tuning_rpm=750.0, label_rpm=500.0):
+    """``ground_resonance_margin`` and ``min_damping_ratio`` of each row of ``designs`` (columns
+    :data:`VARIABLES`) by the plain S3 study, :func:`rotorabs.studies.s3.rpm_sweep` (mode tracking and
+    divergence masking included), one design at a time: over ``rpm`` and at ``design_rpm``."""
+    grid = np.union1d(np.asarray(rpm, dtype=float), [float(design_rpm)])
+    margin, damping = [], []
+    for row in designs[list(VARIABLES)].itertuples(index=False):
+        sweep = s3.rpm_sweep(grid, *row, tuning_rpm=tuning_rpm, label_rpm=label_rpm, rotor=rotor)
+        margin.append(float(sweep["decay_rate"].sel(rpm=np.asarray(rpm, dtype=float)).min()))
+        damping.append(float(sweep["damping_ratio"].sel(rpm=float(design_rpm)).min()))
+    return {"ground_resonance_margin": np.array(margin), "min_damping_ratio": np.array(damping)}
+
+
+def _quantity_variables(values: dict, dims, prefix: str) -> dict[str, xr.Variable]:
+    return {f"{prefix}{k}": variable(values[k], dims, *attrs)
+            for k, attrs in {**VARIABLE_ATTRS, **QUANTITY_ATTRS}.items() if k in values}
+
+
+def ground_resonance_design(rotor, *, rpm, bounds, alpha_m_limits, thesis_cases, objective=None, constraints=None,
+                            design_rpm=720.0, tuning_rpm=750.0, label_rpm=500.0, seed=0, restarts=1, tol=1e-4,
+                            **solve_options) -> xr.Dataset:
+    """The best absorber for the S3 objective against the absorber mass limit, the Table 3-5 cases beside it.
+
+    ``rpm``: ascending rotor speeds of the margin (RPM); ``objective``: ``{name, sense}`` (default
+    :data:`DEFAULT_OBJECTIVE`); ``bounds``, ``constraints``, ``design_rpm``, ``tuning_rpm`` as in
+    :func:`gr_problem`, ``label_rpm`` as in :func:`rotorabs.studies.s3.rpm_sweep`; ``alpha_m_limits``:
+    ascending upper limits of ``alpha_m`` (epsilon constraints, :func:`rotorabs.design.epsilon_sweep`;
+    ``seed``, ``restarts``, ``tol`` and ``solve_options`` go there, the thesis cases are among the
+    starts; a limit above the bound or the budget of ``alpha_m`` acts as that); ``thesis_cases``:
+    ``{a, zeta_a, alpha_m}`` lists whose product is the Table 3-5 grid.
+
+    Variables over ``alpha_m_limit``: the front's design and both quantities, the optimiser's own
+    values (``feasible`` flags the limits met), ``verified_*`` by the plain S3 study
+    (:func:`plain_quantities`), and ``thesis_best_*``: the thesis case of the best verified objective
+    among those with ``alpha_m`` at most the limit that meet the constraints, ``gain`` the front's
+    verified objective beyond it (in the objective's sense). Over ``thesis_case``: the cases with
+    their plain-study values (``thesis_*``) and ``thesis_feasible``.
+    """
+    objective = {**DEFAULT_OBJECTIVE, **(objective or {})}
+    if sorted(objective) != ["name", "sense"]:
+        raise ValueError(f"objective takes name and sense, not {sorted(objective)}")
+    rpm, limits = np.asarray(rpm, dtype=float), np.asarray(alpha_m_limits, dtype=float)
+    problem = gr_problem(rotor, rpm, bounds, objective=objective["name"], sense=objective["sense"],
+                         constraints=constraints, design_rpm=design_rpm, tuning_rpm=tuning_rpm)
+    sense, objective = objective["sense"], objective["name"]
+    plain = {"design_rpm": design_rpm, "tuning_rpm": tuning_rpm, "label_rpm": label_rpm}
+    grid = np.meshgrid(*(np.asarray(thesis_cases[v], dtype=float) for v in VARIABLES), indexing="ij")
+    thesis = pd.DataFrame({v: g.ravel() for v, g in zip(VARIABLES, grid)})
+    thesis_values = {**thesis.to_dict("list"), **plain_quantities(rotor, rpm, thesis, **plain)}
+    budget = np.minimum(limits, problem.variables["alpha_m"][1])  # a limit never widens the bounds or the budget
+    swept = design.epsilon_sweep(problem, {"alpha_m": budget}, seed=seed, restarts=restarts, tol=tol,
+                                 starts={v: thesis[v].to_numpy() for v in VARIABLES}, **solve_options)
+    optimum = {v: swept[v] for v in VARIABLES}
+    front = {**optimum, **{k: f(optimum) for k, f in quantities(rotor, rpm, design_rpm=design_rpm,
+                                                                tuning_rpm=tuning_rpm).items()}}
+    verified = plain_quantities(rotor, rpm, pd.DataFrame(optimum), **plain)
+    sign = 1.0 if problem.maximise else -1.0
+    alpha_m = thesis["alpha_m"].to_numpy()
+    feasible_thesis = (alpha_m >= problem.variables["alpha_m"][0]) & (alpha_m <= problem.variables["alpha_m"][1])
+    for c in problem.constraints:
+        feasible_thesis &= (thesis_values[c.name] >= c.lower) & (thesis_values[c.name] <= c.upper)
+    score = np.where(feasible_thesis & (alpha_m <= limits[:, None]), sign * thesis_values[objective], -np.inf)
+    best, has_best = score.argmax(axis=1), np.isfinite(score.max(axis=1))
+    best_objective = np.where(has_best, np.asarray(thesis_values[objective])[best], np.nan)
+    units, name = QUANTITY_ATTRS[objective]
+    labels = [f"a{a:g}_zeta{z:g}_alpha_m{m:g}" for a, z, m in thesis[list(VARIABLES)].itertuples(index=False)]
+    dims, cases = ("alpha_m_limit",), ("thesis_case",)
+    data = {
+        **_quantity_variables(front, dims, ""),
+        **_quantity_variables(verified, dims, "verified_"),
+        "feasible": variable(swept["feasible"].astype("i1"), dims, "1", "the front design meets every limit",
+                             flag_values=np.array([0, 1], dtype="i1"), flag_meanings="infeasible feasible"),
+        "thesis_best_case": variable(np.where(has_best, np.array(labels)[best], ""), dims, "1",
+                                     "Table 3-5 case of the best objective with alpha_m at most the limit, meeting "
+                                     "the constraints (empty: none)"),
+        "thesis_best_objective": variable(best_objective, dims, units, f"{name}, best such Table 3-5 case (plain S3)"),
+        "gain": variable(sign * (verified[objective] - best_objective), dims, units,
+                         f"front design beyond the best such Table 3-5 case, {objective} by the plain S3 study "
+                         "(positive: better)"),
+        **_quantity_variables(thesis_values, cases, "thesis_"),
+        "thesis_feasible": variable(feasible_thesis.astype("i1"), cases, "1", "the Table 3-5 case meets the "
+                                    "constraints", flag_values=np.array([0, 1], dtype="i1"),
+                                    flag_meanings="infeasible feasible"),
+    }
+    coords = {
+        "alpha_m_limit": variable(limits, dims, "1", "upper limit of the absorber mass ratio alpha_m"),
+        "thesis_case": labelled_coordinate("thesis_case", labels, "Table 3-5 absorber case (a, zeta_a, alpha_m)"),
+        "rpm": variable(rpm, ("rpm",), "min-1", "rotor speeds of the ground-resonance margin"),
+        **{k: xr.Variable((), float(v), attrs={"units": "min-1", "long_name": text}) for k, v, text in (
+            ("design_rpm", design_rpm, "rotor speed of min_damping_ratio"),
+            ("tuning_rpm", tuning_rpm, "rotor speed where alpha_f = 1 (Eq. 3.84)"))},
+    }
+    attrs = {"objective": objective, "sense": sense,
+             "constraints": "; ".join(f"{c.name} in [{c.lower:g}, {c.upper:g}]" for c in problem.constraints)
+             or "none",
+             "bounds": "; ".join(f"{v} in [{lo:g}, {hi:g}]" for v, (lo, hi) in problem.variables.items()),
+             "optimiser_seed": seed, "optimiser_restarts": restarts, "optimiser_tol": tol,
+             "optimiser_options": ", ".join(f"{k}={v}" for k, v in solve_options.items()) or "defaults",
+             "optimiser_evaluations": int(swept["evaluations"].sum())}
+    return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def findings(ds: xr.Dataset) -> pd.DataFrame:
+    """The ground-resonance design results as statements with numbers: columns ``id, statement, value, unit,
+    note``. ``ds``: :func:`ground_resonance_design`; one row group per ``alpha_m`` limit."""
+    objective, units = ds.attrs["objective"], ds[ds.attrs["objective"]].attrs["units"]
+    rows = [("beyond.gr_design.problem", "objective and constraints", f"{ds.attrs['sense']} {objective}", "",
+             f"constraints: {ds.attrs['constraints']}; bounds: {ds.attrs['bounds']}; margin over "
+             f"{float(ds['rpm'][0]):g}-{float(ds['rpm'][-1]):g} RPM ({ds.sizes['rpm']} speeds)")]
+    for limit in ds["alpha_m_limit"].values:
+        point, key = ds.sel(alpha_m_limit=limit), f"alpha_m_{limit:g}"
+        design_text = ", ".join(f"{v} = {float(point[v]):.4f}" for v in VARIABLES)
+        best = str(point["thesis_best_case"].values)
+        rows += [
+            (f"beyond.gr_design.{key}.optimum", f"best {objective} with alpha_m <= {limit:g}",
+             float(point[f"verified_{objective}"]), units,
+             f"{design_text}; plain S3 study (s3.rpm_sweep); meets the limits: "
+             f"{'yes' if int(point['feasible']) else 'no'}"),
+            (f"beyond.gr_design.{key}.verified", "optimiser's value minus the plain S3 study's",
+             float(point[objective]) - float(point[f"verified_{objective}"]), units, ""),
+            (f"beyond.gr_design.{key}.thesis_best", f"best Table 3-5 case with alpha_m <= {limit:g}",
+             float(point["thesis_best_objective"]), units, best or "no case meets the constraints"),
+            (f"beyond.gr_design.{key}.gain", "optimum minus best Table 3-5 case (in the objective's sense)",
+             float(point["gain"]), units,
+             f"ratio {float(point[f'verified_{objective}']) / float(point['thesis_best_objective']):.4f}"
+             if best else ""),
+        ]
+    frame = pd.DataFrame(rows, columns=["id", "statement", "value", "unit", "note"])
+    frame["value"] = [significant(v) if isinstance(v, float) else v for v in frame["value"]]  # 4 digits, as printed
+    return frame

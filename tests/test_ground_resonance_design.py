@@ -1,0 +1,175 @@
+"""Absorber design for the ground-resonance margin on the S3 model (rotorabs.studies.beyond_ground_resonance_design).
+
+Expected values come from the plain S3 study (rotorabs.studies.s3.rpm_sweep: mode tracking, divergence
+masking, its own stability table), from a brute-force grid of it, or from the Table 3-5 cases; none is
+copied from the optimiser's output.
+"""
+
+import copy
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from rotorabs import config as C
+from rotorabs import design
+from rotorabs.datasets import check_conventions
+from rotorabs.studies import beyond_ground_resonance_design as gr
+from rotorabs.studies import s3
+
+REPO = Path(__file__).resolve().parents[1]
+ROTOR = REPO / "rotorabs" / "rotors" / "afdd.yaml"
+RPM = np.linspace(620.0, 870.0, 11)  # the coalescence window of S3's stability table, every 25 RPM
+BOUNDS = {"a": (0.2, 0.9), "zeta_a": (0.05, 1.0), "alpha_m": (0.005, 0.05)}
+TABLE_3_5 = {"a": [0.3, 0.5, 0.7], "zeta_a": [0.3, 0.5], "alpha_m": [0.01, 0.03, 0.05]}
+SOLVE = {"popsize": 5, "refine": 1, "passes": 0, "polish": False}
+
+
+def plain_margin(a, zeta_a, alpha_m, rpm=RPM):
+    """Smallest decay rate (1/s) over ``rpm`` and the modes, by s3.rpm_sweep at one design."""
+    return float(s3.rpm_sweep(rpm, a, zeta_a, alpha_m, rotor=ROTOR)["decay_rate"].min())
+
+
+def test_the_margin_of_a_population_is_the_plain_s3_study_margin():
+    """Random designs, and a grid reaching past the tuned absorber's static divergence (907 RPM at a
+    750 RPM tuning), which S3 masks: the batched function must leave those speeds out too."""
+    rng = np.random.default_rng(7)
+    population = {v: rng.uniform(*BOUNDS[v], size=4) for v in gr.VARIABLES}
+    wide = np.linspace(600.0, 950.0, 15)
+    for rpm in (RPM, wide):
+        margin = gr.quantities(ROTOR, rpm)["ground_resonance_margin"](population)
+        expected = [plain_margin(*(population[v][k] for v in gr.VARIABLES), rpm=rpm) for k in range(4)]
+        np.testing.assert_allclose(margin, expected, rtol=1e-10)
+    damping = gr.quantities(ROTOR, RPM, design_rpm=720.0)["min_damping_ratio"](population)
+    for k in range(4):
+        sweep = s3.rpm_sweep([720.0], *(population[v][k] for v in gr.VARIABLES), rotor=ROTOR)
+        assert damping[k] == pytest.approx(float(sweep["damping_ratio"].min()), rel=1e-10)
+
+
+@pytest.fixture(scope="module")
+def front():
+    return gr.ground_resonance_design(ROTOR, rpm=RPM, bounds=BOUNDS, alpha_m_limits=[0.01, 0.03, 0.05],
+                                      thesis_cases=TABLE_3_5, constraints={}, seed=0, **SOLVE)
+
+
+def test_dataset_conventions(front):
+    check_conventions(front)
+    assert front.sizes == {"alpha_m_limit": 3, "thesis_case": 18, "rpm": RPM.size}
+    assert front["ground_resonance_margin"].attrs["units"] == "s-1"
+
+
+def test_thesis_cases_carry_the_s3_stability_table_margins(front):
+    """The 18 Table 3-5 cases by one grid sweep and S3's own stability table (4 decimals)."""
+    sweep = s3.rpm_sweep(RPM, **TABLE_3_5, rotor=ROTOR)
+    table = s3.stability_table(sweep, s3.rpm_sweep(RPM, rotor=ROTOR))
+    expected = table.set_index(["a", "zeta_a", "alpha_m"])["min_decay_rate_per_s"]
+    got = pd.Series(front["thesis_ground_resonance_margin"].values,
+                    index=pd.MultiIndex.from_arrays([front[f"thesis_{v}"].values for v in gr.VARIABLES]))
+    np.testing.assert_allclose(got.loc[expected.index].values, expected.values, atol=5.1e-5)
+
+
+def test_best_design_beats_every_thesis_case_of_no_more_mass(front):
+    """Verified by re-running the plain study at the optimum, against every case by the plain study."""
+    cases = [(a, z, m) for a in TABLE_3_5["a"] for z in TABLE_3_5["zeta_a"] for m in TABLE_3_5["alpha_m"]]
+    thesis = {case: plain_margin(*case) for case in cases}
+    for limit in front["alpha_m_limit"].values:
+        point = front.sel(alpha_m_limit=limit)
+        assert float(point["alpha_m"]) <= limit * (1 + 1e-12)
+        optimum = plain_margin(*(float(point[v]) for v in gr.VARIABLES))
+        assert optimum == pytest.approx(float(point["ground_resonance_margin"]), rel=1e-10)
+        best = max(value for (a, z, m), value in thesis.items() if m <= limit)
+        assert optimum >= best
+        assert float(point["gain"]) == pytest.approx(optimum - best, rel=1e-9)
+
+
+def test_no_point_of_a_dense_grid_beats_the_two_variable_optimum():
+    """alpha_m fixed at 0.03, a x zeta_a free: the plain study over a dense grid (a step 0.025, zeta_a step
+    0.025) has no point better than the optimum beyond 1e-9; the optimum is no better than the best grid
+    point by more than the margin varies between neighbouring grid points."""
+    alpha_m = 0.03
+    a, zeta_a = np.linspace(0.2, 0.9, 29), np.linspace(0.05, 1.0, 39)
+    grid = s3.rpm_sweep(RPM, a, zeta_a, alpha_m, rotor=ROTOR)["decay_rate"].min(("rpm", "mode"))
+    grid = grid.transpose("a", "zeta_a").values
+    i, j = np.unravel_index(np.argmax(grid), grid.shape)
+    around = grid[max(i - 1, 0):i + 2, max(j - 1, 0):j + 2]
+    margin = gr.quantities(ROTOR, RPM)["ground_resonance_margin"]
+    problem = design.named_problem({"a": BOUNDS["a"], "zeta_a": BOUNDS["zeta_a"]},
+                                   {"margin": lambda p: margin({**p, "alpha_m": np.full_like(p["a"], alpha_m)})},
+                                   "margin")
+    solution = design.solve(problem, seed=1, restarts=2)
+    assert grid.max() - 1e-9 <= solution.objective <= grid.max() + np.max(np.abs(around - grid[i, j]))
+    assert solution.objective == pytest.approx(plain_margin(solution.x["a"], solution.x["zeta_a"], alpha_m),
+                                               rel=1e-10)
+
+
+def test_a_constraint_from_the_vocabulary_is_met_and_excludes_thesis_cases():
+    limit = 0.03
+    ds = gr.ground_resonance_design(ROTOR, rpm=RPM, bounds=BOUNDS, alpha_m_limits=[0.05], thesis_cases=TABLE_3_5,
+                                    constraints={"min_damping_ratio": {"lower": limit}, "alpha_m": {"upper": 0.04}},
+                                    seed=0, **SOLVE)
+    point = ds.isel(alpha_m_limit=0)
+    assert float(point["verified_min_damping_ratio"]) >= limit * (1 - 1e-9)
+    assert float(point["alpha_m"]) <= 0.04 * (1 + 1e-12)  # the budget narrows the bound below the limit
+    damping = [float(s3.rpm_sweep([720.0], a, z, m, rotor=ROTOR)["damping_ratio"].min())
+               for a, z, m in zip(*(ds[f"thesis_{v}"].values for v in gr.VARIABLES))]
+    expected = (np.array(damping) >= limit) & (ds["thesis_alpha_m"].values <= 0.04)
+    np.testing.assert_array_equal(ds["thesis_feasible"].values.astype(bool), expected)
+    assert float(ds["thesis_alpha_m"].sel(thesis_case=str(point["thesis_best_case"].values))) <= 0.04
+
+
+@pytest.mark.parametrize("kwargs, name", [({"objective": {"name": "lag_damping", "sense": "maximise"}}, "lag_damping"),
+                                          ({"objective": {"name": "min_damping_ratio", "sense": "up"}}, "up"),
+                                          ({"constraints": {"absorber_stroke_per_lag_degree": {"upper": 0.02}}},
+                                           "absorber_stroke_per_lag_degree"),
+                                          ({"constraints": {"alpha_m": {"max": 0.02}}}, "max")])
+def test_unknown_names_are_refused_with_the_allowed_ones(kwargs, name):
+    with pytest.raises(ValueError, match=name) as error:
+        gr.ground_resonance_design(ROTOR, rpm=RPM, bounds=BOUNDS, alpha_m_limits=[0.05], thesis_cases=TABLE_3_5,
+                                   **kwargs)
+    assert "allowed" in str(error.value)
+
+
+def test_the_configuration_schema_refuses_an_unknown_objective_and_constraint():
+    config = C.load(REPO / "config" / "config.yaml")
+    bad = copy.deepcopy(config)
+    bad["beyond"]["design"]["ground_resonance"]["objective"]["name"] = "lag_damping"
+    with pytest.raises(C.ConfigError, match="lag_damping"):
+        C.validate(bad, REPO)
+    bad = copy.deepcopy(config)
+    bad["beyond"]["design"]["ground_resonance"]["constraints"]["stroke"] = {"upper": 0.02}
+    with pytest.raises(C.ConfigError, match="stroke"):
+        C.validate(bad, REPO)
+
+
+def test_reproducible_with_a_seed():
+    problem = gr.gr_problem(ROTOR, RPM[::2], BOUNDS)
+    first, again, other = (design.solve(problem, seed=s, polish=False, popsize=5, refine=1) for s in (3, 3, 4))
+    assert first.x == again.x and first.objective == again.objective and first.evaluations == again.evaluations
+    assert first.x != other.x
+
+
+def test_findings_state_the_gain_in_numbers(front):
+    table = gr.findings(front).set_index("id")
+    for limit in front["alpha_m_limit"].values:
+        key = f"beyond.gr_design.alpha_m_{limit:g}"
+        assert table.loc[f"{key}.verified", "value"] == pytest.approx(0.0, abs=1e-10)
+        assert table.loc[f"{key}.gain", "value"] == pytest.approx(float(front["gain"].sel(alpha_m_limit=limit)),
+                                                                  rel=1e-3)
+
+
+def test_the_front_figure_draws_the_dataset(front):
+    import matplotlib.pyplot as plt
+
+    from rotorabs.figures import beyond_ground_resonance_design as figure
+
+    fig = figure.draw({"ground_resonance": front}, "beyond-ground-resonance-front")
+    try:
+        lines = {line.get_label(): line for line in fig.axes[0].get_lines()}
+        np.testing.assert_allclose(lines["front (optimiser)"].get_ydata(), front["ground_resonance_margin"].values)
+        np.testing.assert_allclose(lines["front designs, plain S3 study"].get_ydata(),
+                                   front["verified_ground_resonance_margin"].values)
+        points = np.vstack([c.get_offsets() for c in fig.axes[0].collections])
+        assert len(points) == front.sizes["thesis_case"]
+    finally:
+        plt.close(fig)

@@ -1,0 +1,113 @@
+"""Input scenarios (rotorabs.scenarios): the reconciled scenario file against a fresh identification,
+refusals of bad scenario files, and the scorecard columns on constructed claims tables."""
+
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+from rotorabs import config as config_files
+from rotorabs import report, scenarios
+from rotorabs.studies import identify_s2, identify_s4
+
+REPO = Path(__file__).resolve().parents[1]
+RECONCILED = "config/scenarios/reconciled.yaml"
+
+
+def default_config():
+    return config_files.validate(config_files.load(REPO / "config/config.yaml"), REPO)
+
+
+def test_reconciled_scenario_loads_and_sets_each_identified_value():
+    scenario = scenarios.load("reconciled", RECONCILED, default_config(), REPO)
+    assert scenario.config["scenarios"] == {}  # a scenario has no scenarios of its own
+    for entry in scenario.identified:
+        node = scenario.config
+        for part in entry["key"].split("."):
+            node = node[part]
+        assert node == entry["value"]
+    assert not scenario.fitted_ids & scenario.validation_ids
+
+
+def identification_now(key, config):
+    """(estimate, standard error, fitted ids, validation ids) of the identification job behind ``key``."""
+    claims = REPO / "data/thesis_claims.csv"
+    if key == "s2.table_5_3.nu_zeta":
+        ds = identify_s2.study(claims, bounds=tuple(config["s2"]["nu_zeta_identification"]["bounds"]))
+        roles = dict(zip(ds["claim"].values.astype(str), ds["role"].values.astype(str)))
+        estimate, error = float(ds["estimate"][0]), float(ds["standard_error"][0])
+    else:
+        assert key == "s4.e", key
+        kwargs = {k: v for k, v in config["s4"]["identification"].items() if k != "candidates"}
+        ds = identify_s4.study(claims, candidates=("e",), **kwargs)
+        roles = dict(zip(ds["claim"].values.astype(str), ds["role"].values.astype(str)))
+        estimate, error = float(ds["estimate"].sel(candidate="e")), float(ds["standard_error"].sel(candidate="e"))
+    return (estimate, error, {c for c, r in roles.items() if r == "fitted"},
+            {c for c, r in roles.items() if r == "validation"})
+
+
+@pytest.mark.parametrize("entry", scenarios.identified(REPO / RECONCILED), ids=lambda e: e["key"])
+def test_each_identified_input_is_what_its_identification_finds_now(entry):
+    """The scenario file's value, uncertainty and claim split are those the identification job computes
+    from the thesis claims (the file cannot drift from the method), to the digits written."""
+    estimate, error, fitted, validation = identification_now(entry["key"], default_config())
+    digits = 0.5 * 10.0 ** -len(repr(entry["value"]).split(".")[1])
+    assert abs(entry["value"] - estimate) <= digits
+    assert abs(entry["uncertainty"] - error) <= 0.5 * 10.0 ** -len(repr(entry["uncertainty"]).split(".")[1])
+    assert set(entry["fitted"]) == fitted and set(entry["validation"]) == validation
+
+
+def write_scenario(tmp_path, **changes):
+    data = yaml.safe_load((REPO / RECONCILED).read_text())
+    for key, value in changes.items():
+        data = value(data) if callable(value) else {**data, key: value}
+    path = tmp_path / "scenario.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+@pytest.mark.parametrize("change, words", [
+    (lambda d: {**d, "overlay": {"s2": {"table_5_3": {"nu_zeta": 0.71}}}}, ["overlay sets 0.71"]),
+    (lambda d: {**d, "identified": [{**d["identified"][0],
+                                     "validation": d["identified"][0]["fitted"][:1]}]}, ["fitted", "and validation"]),
+    (lambda d: {**d, "identified": [d["identified"][0], {**d["identified"][1],
+                                    "validation": d["identified"][0]["fitted"][:1]}]}, ["another identified input"]),
+    (lambda d: {**d, "identified": [{**d["identified"][0], "key": "s2.table_5_3.nu_zta"}]}, ["no key 'nu_zta'"]),
+    (lambda d: {**d, "colour": "red"}, ["colour"]),
+    (lambda d: {**d, "identified": [{**d["identified"][0], "uncertainty": 0.0}]}, ["uncertainty"]),
+    (lambda d: {**d, "overlay": {"s2": {"table_5_3": {"nu_zeta": -1.0}}},
+                "identified": [{**d["identified"][0], "value": -1.0}]}, ["s2.table_5_3.nu_zeta"]),
+])
+def test_bad_scenario_files_are_refused_with_the_reason(tmp_path, change, words):
+    path = write_scenario(tmp_path, change=change)
+    with pytest.raises(config_files.ConfigError) as error:
+        scenarios.load("bad", path, default_config(), REPO)
+    for word in words:
+        assert word in str(error.value)
+
+
+def claims_table(rows):
+    return pd.DataFrame([{"id": i, "computed_value": v, "unit": "%", "difference": "", "tolerance": "",
+                          "status": s, "note": n} for i, v, s, n in rows])
+
+
+def test_scenario_scorecard_columns_follow_the_fitted_and_validation_sets(tmp_path):
+    thesis = pd.DataFrame({"id": ["A.1", "A.2", "A.3", "A.4"], "study": "A", "quantity": "q", "thesis_value": 1.0,
+                           "unit": "%", "where": "2.1"})
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text(yaml.safe_dump({"description": "d", "overlay": {"x": 1}, "identified": [
+        {"key": "a.b", "value": 1.0, "uncertainty": 0.1, "unit": "1", "identified_by": "t",
+         "fitted": ["A.1"], "validation": ["A.2", "A.3"]}]}))
+    stated = claims_table([("A.1", 2, "differs", ""), ("A.2", 2, "differs", ""), ("A.3", 1, "reproduced", ""),
+                           ("A.4", 2, "differs", "")])
+    theirs = claims_table([("A.1", 1, "reproduced", "fit"), ("A.2", 1, "reproduced", ""),
+                           ("A.3", 2, "differs", "moved"), ("A.4", 2, "differs", "")])
+    card = report.scenario_scorecard_frame(thesis, scenario, A=stated, reconciled_A=theirs).set_index("id")
+    assert card["stated_status"].tolist() == ["differs", "differs", "reproduced", "differs"]
+    assert card["reconciled_status"].tolist() == ["fitted", "reproduced on validation", "differs", "differs"]
+    assert card.loc["A.1", "identified_input"] == "a.b (fitted)"
+    counts = report.scenario_counts_frame(thesis, scenario, A=stated, reconciled_A=theirs).set_index("study")
+    # reproduced as stated (A.3) or on validation (A.2); the fitted A.1 does not count
+    assert counts.loc["A", "reproduced_as_stated_or_on_validation"] == 2
+    assert counts.loc["all", "reconciled_fitted"] == 1 and counts.loc["all", "total"] == 4

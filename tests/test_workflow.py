@@ -417,9 +417,12 @@ def test_a_misspelt_rule_argument_fails_planning_with_rule_and_name(checkout, tm
 def test_changing_an_s2_value_reruns_only_what_depends_on_it(checkout, tmp_path):
     changed = overlay(tmp_path, "changed.yaml", {"s2": {"nu_zeta": 0.72}})
     plan = planned_jobs(snakemake(checkout, "-n", configfiles=(TEST_CONFIG, changed)))
-    # the S2 datasets, the three S2 figure families, its tables and claims, the scorecard, the report, the bundle
+    # the S2 datasets, the three S2 figure families, its tables and claims, the scorecard, the report, the bundle;
+    # the reconciled scenario is merged onto the run's configuration, so its S2 datasets, tables and the
+    # scenario scorecard too (its Table 5-3 is scored at its own nu_zeta, so not that one)
     assert plan == {"all": 1, "s2_modal": 1, "s2_frf": 1, "s2_amplitude_1rev": 1, "figures": 3, "s2_tables": 1,
-                    "scorecard": 1, "report": 1, "publish": 1}
+                    "scorecard": 1, "report": 1, "publish": 1, "reconciled_s2_modal": 1, "reconciled_s2_frf": 1,
+                    "reconciled_s2_amplitude_1rev": 1, "reconciled_s2_tables": 1, "scenario_scorecard": 1}
     before = digests(checkout)
     assert snakemake(checkout, configfiles=(TEST_CONFIG, changed)).returncode == 0
     after = digests(checkout)

@@ -29,6 +29,41 @@ SCENARIOS = {name: scenarios.load(name, spec["file"], config, workflow.basedir)
              for name, spec in config["scenarios"].items()}
 
 
+
+# What a scenario runs; SCENARIO_MODULES (the Snakefile's scenario modules) is set in scenarios.smk.
+def scenario_path(path, name):
+    """A path of the stated run, results/..., as the scenario ``name`` writes it: results/<name>/..."""
+    return f"results/{name}/{path.removeprefix('results/')}"
+
+
+def changed_studies(name):
+    """The thesis studies whose configuration section or rotor files the scenario ``name`` changes."""
+    theirs = SCENARIOS[name].config
+    rotors_changed = theirs["rotors"] != config["rotors"]
+    return [study for study in SCENARIO_MODULES[name].THESIS_STUDIES if theirs[study] != config[study] or rotors_changed]
+
+
+def scenario_claims(name):
+    """Study -> the claims table of the scenario ``name``: its own for a study it changes, else the stated run's."""
+    scenario_module = SCENARIO_MODULES[name]
+    changed = {scenario_module.THESIS_STUDIES[s]["claims"] for s in changed_studies(name)}
+    return {study: scenario_path(path, name) if study in changed else path for study, path in REPORT_CLAIMS.items()}
+
+
+def scenario_targets(name):
+    """What the scenario ``name`` runs: the datasets and tables of the studies it changes (not their
+    figures), and the figure families named in config scenarios.<name>.figure_families."""
+    scenario_module = SCENARIO_MODULES[name]
+    families = config["scenarios"][name]["figure_families"]
+    unknown = sorted(set(families) - set(scenario_module.FIGURE_FAMILIES))
+    if unknown:
+        raise ValueError(f"config scenarios.{name}.figure_families: unknown figure families {unknown}; "
+                         f"allowed: {sorted(scenario_module.FIGURE_FAMILIES)}")
+    data = [t for s in changed_studies(name) for t in scenario_module.THESIS_STUDIES[s]["targets"]
+            if not t.startswith("results/figures/")]
+    return [scenario_path(t, name) for t in [*data, *(figure_dir(f) for f in families)]]
+
+
 RUN_STARTED = time.time()
 
 

@@ -44,13 +44,13 @@ import xarray as xr
 from scipy import optimize, stats
 from scipy.stats import qmc
 
-from rotorabs.claims import default_tolerance
+from rotorabs.claims import DIFFERS, default_tolerance
 from rotorabs.datasets import variable
+from rotorabs.scenarios import FITTED, REPRODUCED_ON_VALIDATION
 
 BatchModel = Callable[[np.ndarray], np.ndarray]
 """``model(theta)`` with ``theta`` of shape ``(k, p)`` returns predictions of shape ``(k, m)``."""
 
-FITTED, REPRODUCED_ON_VALIDATION, DIFFERS = "fitted", "reproduced on validation", "differs"
 
 
 # ---------------------------------------------------------------- inputs

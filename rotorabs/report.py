@@ -29,12 +29,12 @@ import jinja2
 import pandas as pd
 import xarray as xr
 
-from rotorabs import report_pages
+from rotorabs import report_pages, scenarios
 from rotorabs import rotors as rotor_files
-from rotorabs.claims import COLUMNS, NOT_COVERED, load_thesis_claims
+from rotorabs.claims import COLUMNS, DIFFERS, NOT_COVERED, REPRODUCED, load_thesis_claims
 from rotorabs.datasets import open_dataset, write_text
 
-STATUSES = ("reproduced", "differs", NOT_COVERED)
+STATUSES = (REPRODUCED, DIFFERS, NOT_COVERED)
 ROTORS = ("bo105", "afdd", "hart1")
 """Rotor names :func:`build` needs in ``rotors`` (the inconsistency statements and evidence)."""
 DATASETS = ("s6_nonlinear_spring", "s3_baseline", "s5_table_5-5")
@@ -532,8 +532,6 @@ def scenario_scorecard_frame(thesis_claims, scenario_file, scenario: str = "reco
     (:func:`rotorabs.scenarios.reconciled_status`: fitted, reproduced on validation, reproduced,
     differs, not covered), the identified input behind it and the scenario's note (the reason).
     """
-    from rotorabs import scenarios
-
     thesis = load_thesis_claims(thesis_claims)
     prefix = f"{scenario}_"
     stated = scorecard_frame(thesis, **{k: v for k, v in claims.items() if not k.startswith(prefix)})
@@ -555,17 +553,15 @@ def scenario_counts_frame(thesis_claims, scenario_file, scenario: str = "reconci
     """Per study (and ``all``), the claims of :func:`scenario_scorecard_frame` by status as stated and in
     ``scenario``, and those reproduced as stated or on validation."""
     card = scenario_scorecard_frame(thesis_claims, scenario_file, scenario, **claims)
-    from rotorabs.scenarios import FITTED, REPRODUCED_ON_VALIDATION
-
-    reproduced, differs = STATUSES[:2]
     stated = pd.crosstab(card["study"], card["stated_status"]).reindex(columns=list(STATUSES), fill_value=0)
     theirs = pd.crosstab(card["study"], card[f"{scenario}_status"]).reindex(
-        columns=[reproduced, REPRODUCED_ON_VALIDATION, FITTED, differs, NOT_COVERED], fill_value=0)
+        columns=[REPRODUCED, scenarios.REPRODUCED_ON_VALIDATION, scenarios.FITTED, DIFFERS, NOT_COVERED],
+        fill_value=0)
     table = pd.concat([stated.add_prefix("stated_"), theirs.add_prefix(f"{scenario}_")], axis=1)
     table.columns = [c.replace(" ", "_") for c in table.columns]
     table["reproduced_as_stated_or_on_validation"] = card.groupby("study").apply(
-        lambda g: int(((g["stated_status"] == reproduced)
-                       | (g[f"{scenario}_status"] == REPRODUCED_ON_VALIDATION)).sum()), include_groups=False)
+        lambda g: int(((g["stated_status"] == REPRODUCED)
+                       | (g[f"{scenario}_status"] == scenarios.REPRODUCED_ON_VALIDATION)).sum()), include_groups=False)
     table["total"] = card.groupby("study").size()
     table.loc["all"] = table.sum()
     return table.reset_index()

@@ -30,6 +30,13 @@ SCENARIO_SCHEMA = Path("config") / "schema" / "scenario.schema.yaml"
 """The schema of scenario files, relative to the repository."""
 
 FITTED, REPRODUCED_ON_VALIDATION = "fitted", "reproduced on validation"
+"""The statuses of a claim under identified inputs (here, not in :mod:`rotorabs.identify`: planning
+imports this module and must not import numpy; :mod:`rotorabs.identify` uses these)."""
+
+
+def claim_ids(identified_inputs, kind: str) -> set[str]:
+    """The claim ids every one of ``identified_inputs`` lists as ``kind`` (``fitted`` or ``validation``)."""
+    return {cid for entry in identified_inputs for cid in entry[kind]}
 
 
 @dataclass(frozen=True)
@@ -44,11 +51,11 @@ class Scenario:
 
     @property
     def fitted_ids(self) -> set[str]:
-        return {cid for entry in self.identified for cid in entry["fitted"]}
+        return claim_ids(self.identified, "fitted")
 
     @property
     def validation_ids(self) -> set[str]:
-        return {cid for entry in self.identified for cid in entry["validation"]}
+        return claim_ids(self.identified, "validation")
 
 
 def _at(config: dict, key: str):
@@ -82,7 +89,7 @@ def load(name: str, file, run_config: dict, base) -> Scenario:
             continue
         if value != entry["value"]:
             problems.append(f"{where}: the overlay sets {value!r}, the identified value is {entry['value']!r}")
-    fitted = {cid for entry in data["identified"] for cid in entry["fitted"]}
+    fitted = claim_ids(data["identified"], "fitted")
     for i, entry in enumerate(data["identified"]):
         both = sorted(fitted & set(entry["validation"]))
         if both:
@@ -103,8 +110,8 @@ def status_in(claim_id: str, status: str, identified_inputs) -> str:
     ``fitted`` if an identified input was fitted to it, else its computed ``status`` (``reproduced``,
     ``differs``, ``not covered``), with ``reproduced`` named ``reproduced on validation`` for a claim
     an identified input is validated on."""
-    if any(claim_id in entry["fitted"] for entry in identified_inputs):
+    if claim_id in claim_ids(identified_inputs, "fitted"):
         return FITTED
-    if status == "reproduced" and any(claim_id in entry["validation"] for entry in identified_inputs):
+    if status == "reproduced" and claim_id in claim_ids(identified_inputs, "validation"):
         return REPRODUCED_ON_VALIDATION
     return status

@@ -127,8 +127,8 @@ def test_reconciled_scenario_runs_beside_the_stated_one(checkout):
     assert {"s2", "tables", "logs", "benchmarks"} <= written
     assert not {"s3", "se", "s6", "s7", "figures"} - set(overlay) & written  # unchanged studies: the stated run's
     card = pd.read_csv(checkout / "results/tables/scorecard_scenarios.csv").set_index("id")
-    assert set(card.index[card["reconciled_status"] == "fitted"]) == scenarios.Scenario(
-        "reconciled", "", "", scenarios.identified(scenario_file), {}).fitted_ids
+    assert set(card.index[card["reconciled_status"] == "fitted"]) == scenarios.claim_ids(
+        scenarios.identified(scenario_file), "fitted")
     validated = card.loc[entry["validation"]]
     assert set(validated["reconciled_status"]) <= {"reproduced on validation", "differs"}
     counts = pd.read_csv(checkout / "results/tables/scorecard_scenarios_counts.csv").set_index("study")

@@ -7,15 +7,14 @@ SCENARIO_MODULES = {"reconciled": reconciled} if "reconciled" in SCENARIOS else 
 SCENARIO_TARGETS = [t for name in SCENARIO_MODULES for t in scenario_targets(name)]
 SCENARIO_SCORECARD = "results/tables/scorecard_scenarios.csv"
 SCENARIO_COUNTS = "results/tables/scorecard_scenarios_counts.csv"
+SCENARIO_ARGS = {"thesis_claims": "thesis_claims", "scenario_file": "reconciled_file",
+                 **{study: study for study in REPORT_CLAIMS},
+                 **{f"reconciled_{study}": f"reconciled_{study}" for study in REPORT_CLAIMS}}
 SCENARIO_TABLES = [
-    table("rotorabs.report.scenario_scorecard_frame", SCENARIO_SCORECARD, thesis_claims="thesis_claims",
-          scenario_file="reconciled_file", kwargs={"scenario": "reconciled"},
-          **{study: study for study in REPORT_CLAIMS}, **{f"reconciled_{study}": f"reconciled_{study}"
-                                                          for study in REPORT_CLAIMS}),
-    table("rotorabs.report.scenario_counts_frame", SCENARIO_COUNTS, thesis_claims="thesis_claims",
-          scenario_file="reconciled_file", kwargs={"scenario": "reconciled"},
-          **{study: study for study in REPORT_CLAIMS}, **{f"reconciled_{study}": f"reconciled_{study}"
-                                                          for study in REPORT_CLAIMS}),
+    table("rotorabs.report.scenario_scorecard_frame", SCENARIO_SCORECARD, kwargs={"scenario": "reconciled"},
+          **SCENARIO_ARGS),
+    table("rotorabs.report.scenario_counts_frame", SCENARIO_COUNTS, kwargs={"scenario": "reconciled"},
+          **SCENARIO_ARGS),
 ] if "reconciled" in SCENARIOS else []
 
 

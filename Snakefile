@@ -38,10 +38,11 @@ include: "workflow/rules/figures.smk"
 
 
 # The reconciled scenario (config scenarios.reconciled, config/scenarios/reconciled.yaml): the thesis
-# studies again under the identified inputs, as a module of the same rule files whose results/... paths
-# become results/reconciled/...; its rules are named reconciled_<rule>. Only the studies whose
-# configuration the scenario changes are requested (SCENARIO_TARGETS); the others' claims are the
-# stated run's.
+# studies again under the identified inputs, as a module of the same rule files whose results/<study>/...
+# paths become results/reconciled/<study>/...; its rules are named reconciled_<rule>. Only the studies
+# whose configuration the scenario changes are requested (SCENARIO_TARGETS); the others' claims are the
+# stated run's. The identification rules are not rerun: their datasets (results/identification/) are
+# what the scenario's inputs come from, whatever the scenario.
 if "reconciled" in SCENARIOS:
 
     module reconciled:
@@ -50,9 +51,9 @@ if "reconciled" in SCENARIOS:
         config:
             SCENARIOS["reconciled"].config
         replace_prefix:
-            {"results/": "results/reconciled/"}
+            scenario_prefixes("reconciled")
 
-    use rule * from reconciled as reconciled_*
+    use rule * from reconciled exclude s2_identify_nu_zeta, s4_identify_chordwise as reconciled_*
 
 
 include: "workflow/rules/scenarios.smk"

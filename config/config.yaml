@@ -85,7 +85,7 @@ s4:
     alpha_f: {start: 0.5, stop: 1.5, num: 1001}
   identification:   # which unstated input explains the chordwise maxima: fitted on a = 0.5, tested on a = 0.3, 0.7
     candidates: [e, c_a, alpha_m_scale, zeta_a_scale]   # rotorabs.studies.identify_s4.CANDIDATES (bounds there)
-    n_alpha_f: 1001   # alpha_f points over 0.5...1.5 of each maximum (refined by a parabola)
+    n_alpha_f: 401    # alpha_f points over 0.5...1.5 of each maximum (refined by a parabola; 1001 moves the maxima by < 1e-6 relative)
     n_starts: 4
   figures:         # figure family (one job, rotorabs.figures module) -> thesis figures it draws
     s4_damping: ["4-3", "4-4", "4-5", "4-6", "4-7", "4-8", "4-9", "4-10", "4-11", "4-12", "4-13", "4-14"]

@@ -125,6 +125,10 @@ def test_reconciled_scenario_runs_beside_the_stated_one(checkout):
     overlay = yaml.safe_load(scenario_file.read_text())["overlay"]
     written = {p.name for p in (checkout / "results/reconciled").iterdir()}
     assert {"s2", "tables", "logs", "benchmarks"} <= written
+    # the identification jobs ran once, for every scenario: their datasets are not under results/reconciled/
+    assert {p.name for p in (checkout / "results/identification").iterdir()} == {
+        "s2_nu_zeta_identification.nc", "s4_chordwise_identification.nc"}
+    assert not list((checkout / "results/reconciled").rglob("*identif*.nc"))
     assert not {"s3", "se", "s6", "s7", "figures"} - set(overlay) & written  # unchanged studies: the stated run's
     card = pd.read_csv(checkout / "results/tables/scorecard_scenarios.csv").set_index("id")
     assert set(card.index[card["reconciled_status"] == "fitted"]) == scenarios.claim_ids(

@@ -12,7 +12,7 @@ identified:
     value: 0.70724
     uncertainty: 0.00458
     unit: "1"
-    identified_by: rule s2_identify_nu_zeta, results/s2/s2_nu_zeta_identification.nc
+    identified_by: rule s2_identify_nu_zeta, results/identification/s2_nu_zeta_identification.nc
     note: >-
       the rigid-blade lag frequency (/rev) behind Table 5-3, which compares the rigid blade with the
       elastic BO-105-type blade whose first lag frequency the thesis does not print; fitted on the odd
@@ -50,7 +50,7 @@ identified:
     value: 0.00445
     uncertainty: 0.00061
     unit: "1"
-    identified_by: rule s4_identify_chordwise, results/s4/s4_chordwise_identification.nc (candidate e)
+    identified_by: rule s4_identify_chordwise, results/identification/s4_chordwise_identification.nc (candidate e)
     note: >-
       the lag hinge offset / R of the Chapter-4 rigid blade (Chapter 4 states none; e = 0 as stated):
       of the four candidate inputs only e reproduces the other two maxima to their printed digits

@@ -31,9 +31,24 @@ SCENARIOS = {name: scenarios.load(name, spec["file"], config, workflow.basedir)
 
 
 # What a scenario runs; SCENARIO_MODULES (the Snakefile's scenario modules) is set in scenarios.smk.
+# The result directories of the thesis studies' rules, which a scenario writes under results/<name>/;
+# results/identification/ (IDENTIFICATION_DIR) is shared. A directory missing here makes a scenario's
+# rule write the stated run's file, which Snakemake refuses at planning (two rules, one output).
+SCENARIO_RESULT_DIRS = ("s2", "s3", "s4", "s5", "s6", "s7", "sd", "se", "figures", "tables", "logs", "benchmarks")
+
+
+def scenario_prefixes(name):
+    """The module's replace_prefix for the scenario ``name``: results/<dir>/ -> results/<name>/<dir>/."""
+    return {f"results/{d}/": f"results/{name}/{d}/" for d in SCENARIO_RESULT_DIRS}
+
+
 def scenario_path(path, name):
-    """A path of the stated run, results/..., as the scenario ``name`` writes it: results/<name>/..."""
-    return f"results/{name}/{path.removeprefix('results/')}"
+    """A path of the stated run as the scenario ``name`` writes it: results/<dir>/... -> results/<name>/<dir>/...
+    (an identification dataset stays where it is)."""
+    for prefix, replacement in scenario_prefixes(name).items():
+        if path.startswith(prefix):
+            return replacement + path.removeprefix(prefix)
+    return path
 
 
 def changed_studies(name):
@@ -60,7 +75,7 @@ def scenario_targets(name):
         raise ValueError(f"config scenarios.{name}.figure_families: unknown figure families {unknown}; "
                          f"allowed: {sorted(scenario_module.FIGURE_FAMILIES)}")
     data = [t for s in changed_studies(name) for t in scenario_module.THESIS_STUDIES[s]["targets"]
-            if not t.startswith("results/figures/")]
+            if not t.startswith(("results/figures/", f"{IDENTIFICATION_DIR}/"))]
     return [scenario_path(t, name) for t in [*data, *(figure_dir(f) for f in families)]]
 
 

@@ -25,6 +25,10 @@ ENV = "../envs/rotorabs.yaml"  # the software environment of every rule (snakema
 # unlock the figure jobs and publish, which then overlap the figures), then figure jobs by size
 # (family_priority), the report last (a rule without priority has 0).
 BEFORE_FIGURES = 1000
+# Identification jobs (rotorabs.identify) find the inputs the thesis leaves unstated. Their datasets are
+# the evidence a scenario cites, the same for every scenario: a scenario's module does not run them again
+# (the Snakefile excludes their rules and leaves this directory out of the module's replace_prefix).
+IDENTIFICATION_DIR = "results/identification"
 
 
 def repo_file(path):

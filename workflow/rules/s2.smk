@@ -2,7 +2,8 @@
 S2 = config["s2"]
 S2_SOLVER = solver("rotorabs.studies.s2")
 S2_COMMON = {"nu_zeta": S2["nu_zeta"], "zeta_L": S2["zeta_L"]}
-S2_DATA = {k: f"results/s2/s2_{k}.nc" for k in ("modal", "frf", "amplitude_1rev", "table_5-3", "nu_zeta_identification")}
+S2_DATA = {**{k: f"results/s2/s2_{k}.nc" for k in ("modal", "frf", "amplitude_1rev", "table_5-3")},
+           "nu_zeta_identification": f"{IDENTIFICATION_DIR}/s2_nu_zeta_identification.nc"}
 S2_FIGURE_DATA = {"s2_modal": {"modal": S2_DATA["modal"]}, "s2_frf": {"frf": S2_DATA["frf"]},
                   "s2_amplitude": {"amplitude": S2_DATA["amplitude_1rev"]}}
 figure_families("s2", S2_FIGURE_DATA.get, lambda c: {k: c["s2"][k] for k in ("nu_zeta", "zeta_L", "grid", "frf")})

@@ -2,7 +2,7 @@
 S4 = config["s4"]
 S4_SOLVER = solver("rotorabs.studies.s4")
 S4_DATA = {"comparison": "results/s4/s4_comparison.nc", "sensitivity": "results/s4/s4_sensitivity.nc",
-           "identification": "results/s4/s4_chordwise_identification.nc"}
+           "identification": f"{IDENTIFICATION_DIR}/s4_chordwise_identification.nc"}
 figure_families("s4", lambda family: {"comparison": S4_DATA["comparison"]}, lambda c: c["s4"])
 REPORT_CLAIMS["S4"] = "results/tables/claims_s4.csv"
 S4_TABLES = [

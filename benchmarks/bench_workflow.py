@@ -6,7 +6,8 @@ It copies the repository (the files a fresh clone holds) into a temporary direct
 (the repository's own results/ are not touched), then prints:
 
 - wall time of the full reproduction from an empty results/ (``snakemake --cores 2``) and of a
-  no-op rerun, with their ratio (the baseline: nothing to do costs Snakemake's own start-up);
+  no-op rerun, with their ratio (the baseline: nothing to do costs Snakemake's own start-up), and that
+  start-up alone (``snakemake -n`` on a one-rule Snakefile), so the workflow's own planning shows;
 - what ``snakemake -n`` plans after the finished checkout is moved to another directory (nothing);
 - what reruns after one figure family's module is edited (that family and the report);
 - the start-up of a compute job and of a figure job: the import time of what their scripts import
@@ -101,24 +102,35 @@ def interpreter_seconds(repeat=3):
 
 
 def category(rule):
-    if rule == "figures":
+    """The category of a rule's time (a scenario's rules, ``<scenario>_<rule>``, like the stated ones)."""
+    if rule == "figures" or rule.endswith("_figures"):
         return "rendering"
     if rule in ("report", "publish"):
         return rule
-    if rule == "scorecard":
-        return "tables"
-    return "tables" if rule.endswith("_tables") else "compute"
+    return "tables" if rule.endswith(("scorecard", "_tables")) else "compute"
+
+
+def snakemake_floor_seconds(tmp, repeat=3):
+    """Best-of-``repeat`` wall time of ``snakemake -n`` on a one-rule Snakefile whose output exists: what
+    Snakemake's own start-up costs on this machine with the installed plugins, the floor of a no-op rerun."""
+    floor = Path(tmp) / "floor"
+    floor.mkdir()
+    (floor / "Snakefile").write_text('rule done:\n    output: "done"\n    shell: "touch {output}"\n')
+    (floor / "done").touch()
+    return min(snakemake(floor, "-n")[0] for _ in range(repeat))
 
 
 def job_times(checkout):
-    """Wall seconds of every job, by its benchmark file's name, from results/benchmarks/*.tsv."""
-    return {tsv.stem: float(next(csv.DictReader(tsv.open(), delimiter="\t"))["s"])
-            for tsv in sorted((checkout / "results/benchmarks").glob("*.tsv"))}
+    """Wall seconds of every job, by its rule-name prefix and benchmark file's name (results/benchmarks/*.tsv
+    and each scenario's)."""
+    return {prefix + tsv.stem: float(next(csv.DictReader(tsv.open(), delimiter="\t"))["s"])
+            for prefix, directory in timings.benchmark_dirs(checkout / "results").items()
+            for tsv in sorted(directory.glob("*.tsv"))}
 
 
 def rule_times(checkout):
-    """Per rule: [jobs, wall s, cpu s], from results/benchmarks/*.tsv."""
-    return timings.rule_times(checkout / "results/benchmarks")
+    """Per rule: [jobs, wall s, cpu s], from results/benchmarks/*.tsv and each scenario's."""
+    return timings.rule_times(timings.benchmark_dirs(checkout / "results"))
 
 
 def main():
@@ -134,6 +146,7 @@ def main():
         t_full, _ = snakemake(checkout, "-q", *extra)
         t_noop, noop = snakemake(checkout, *extra)
         assert "Nothing to be done" in noop, noop[-2000:]
+        t_floor = snakemake_floor_seconds(tmp)
         n_files = sum(1 for p in (checkout / "results").rglob("*") if p.is_file())
         per_rule = rule_times(checkout)
         longest = max(job_times(checkout).items(), key=lambda kv: kv[1])
@@ -157,6 +170,8 @@ def main():
     print("|---|---|---|")
     print(f"| full reproduction from an empty results/ (--cores 2) | {t_full:.1f} s | <= 60 s |")
     print(f"| no-op rerun (the baseline: Snakemake start-up and planning) | {t_noop:.2f} s | <= 2 s |")
+    print(f"| Snakemake's own start-up (`snakemake -n`, one-rule Snakefile, output present) | {t_floor:.2f} s | |")
+    print(f"| no-op rerun above that floor (this workflow's planning) | {t_noop - t_floor:.2f} s | |")
     print(f"| ratio full / no-op | {t_full / t_noop:.0f} x | |")
     print(f"| `snakemake -n` in a moved checkout | {planned(moved_plan) or 'nothing to do'} | nothing |")
     print(f"| `snakemake -n` after editing {EDITED_FAMILY_MODULE} | {planned(edited_plan)} | that family "

@@ -184,6 +184,8 @@ s6:
     x_static: 0.017               # static displacement / R (thesis: 0.017 R, 3.3 in)
     t_end: 10.0                   # s
     t_impulse: 5.0                # s, after the start-up transient (thesis Section 6.2.1)
+  kink_counterexample:            # the kink of Eqs. 6.4/6.5 moved (x_static times each fraction; 1: as printed), issue #13
+    kink_fractions: [0.95, 1.0]   # docs/identification_s3_s7.md has the 11-point curve
   euler_spring:                   # Eq. 6.6, Fig 6-7
     a: 0.3
     alpha_m: 0.05

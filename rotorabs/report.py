@@ -522,46 +522,77 @@ def scorecard_frame(thesis_claims, **claims) -> pd.DataFrame:
                      load_thesis_claims(thesis_claims))
 
 
-def scenario_scorecard_frame(thesis_claims, scenario_file, scenario: str = "reconciled", **claims) -> pd.DataFrame:
+EVIDENCE_PREFIX = "evidence_"
+"""Prefix of the scenario scorecard's inputs that are explained entries' datasets (variable ``status`` over
+``claim``), e.g. ``evidence_0``."""
+
+
+def _evidence(explained, inputs: dict) -> dict:
+    """Claim id -> the status the explained entries' datasets (``inputs`` named :data:`EVIDENCE_PREFIX` ...,
+    Datasets or netCDF paths) computed for each claim an entry names; a named claim no dataset has raises."""
+    shown = {}
+    for ds in inputs.values():
+        ds = ds if isinstance(ds, xr.Dataset) else xr.open_dataset(ds)
+        shown.update(zip(ds["claim"].values.astype(str), ds["status"].values.astype(str)))
+    named = {cid for entry in explained for cid in entry["claims"]}
+    missing = sorted(named - shown.keys())
+    if missing:
+        raise KeyError(f"explained claims {missing} are in none of the evidence datasets")
+    return {cid: shown[cid] for cid in named}
+
+
+def scenario_scorecard_frame(thesis_claims, scenario_file, scenario: str = "reconciled", **inputs) -> pd.DataFrame:
     """Every thesis claim as stated and in the input scenario ``scenario`` (:mod:`rotorabs.scenarios`).
 
-    ``claims``: the stated run's claims tables by study (``S2=...``) and the scenario's as
-    ``<scenario>_<study>`` (CSV paths or DataFrames); ``scenario_file``: the scenario file, whose
-    identified inputs name the claims they were fitted to and validated on. Per claim: the stated value
-    and status (reproduced, differs, not covered), the scenario's value and status
-    (:func:`rotorabs.scenarios.reconciled_status`: fitted, reproduced on validation, reproduced,
-    differs, not covered), the identified input behind it and the scenario's note (the reason).
+    ``inputs``: the stated run's claims tables by study (``S2=...``), the scenario's as ``<scenario>_<study>``
+    (CSV paths or DataFrames) and the datasets of the scenario file's explained entries as
+    ``evidence_<i>`` (:data:`EVIDENCE_PREFIX`); ``scenario_file``: the scenario file, whose identified inputs
+    name the claims they were fitted to and validated on. Per claim: the stated value and status
+    (reproduced, differs, not covered), the scenario's value and status (:func:`rotorabs.scenarios.status_in`:
+    fitted, reproduced on validation, reproduced, the status an evidence dataset computed, differs, not
+    covered), the identified input or evidence behind it and the scenario's note (the reason).
     """
     thesis = load_thesis_claims(thesis_claims)
     prefix = f"{scenario}_"
+    evidence = {k: v for k, v in inputs.items() if k.startswith(EVIDENCE_PREFIX)}
+    claims = {k: v for k, v in inputs.items() if k not in evidence}
     stated = scorecard_frame(thesis, **{k: v for k, v in claims.items() if not k.startswith(prefix)})
     theirs = scorecard_frame(thesis, **{k.removeprefix(prefix): v for k, v in claims.items() if k.startswith(prefix)})
     spec = scenarios.identified(scenario_file)
-    role = {cid: (entry["key"], kind) for entry in spec for kind in ("fitted", "validation") for cid in entry[kind]}
+    explained = scenarios.explained(scenario_file)
+    shown = _evidence(explained, evidence)
+    role = {cid: f"{entry['key']} ({kind})" for entry in spec for kind in ("fitted", "validation")
+            for cid in entry[kind]}
+    role.update({cid: f"{entry['shown_by']} ({entry['dataset']})" for entry in explained for cid in entry["claims"]})
     out = stated[["id", "study", "quantity", "thesis_value", "unit"]].copy()
     out["stated_value"] = stated["computed_value"]
     out["stated_status"] = stated["status"]
     out[f"{scenario}_value"] = theirs["computed_value"]
-    out[f"{scenario}_status"] = [scenarios.status_in(cid, status, spec) for cid, status in zip(theirs["id"],
-                                                                                                theirs["status"])]
-    out["identified_input"] = [f"{role[c][0]} ({role[c][1]})" if c in role else "" for c in out["id"]]
+    out[f"{scenario}_status"] = [scenarios.status_in(cid, status, spec, shown)
+                                 for cid, status in zip(theirs["id"], theirs["status"])]
+    out["identified_input"] = [role.get(c, "") for c in out["id"]]
     out["note"] = theirs["note"]
     return out
 
 
-def scenario_counts_frame(thesis_claims, scenario_file, scenario: str = "reconciled", **claims) -> pd.DataFrame:
+def scenario_counts_frame(thesis_claims, scenario_file, scenario: str = "reconciled", **inputs) -> pd.DataFrame:
     """Per study (and ``all``), the claims of :func:`scenario_scorecard_frame` by status as stated and in
-    ``scenario``, and those reproduced as stated or on validation."""
-    card = scenario_scorecard_frame(thesis_claims, scenario_file, scenario, **claims)
+    ``scenario`` (the statuses evidence datasets computed after the others), those reproduced as stated or
+    on validation, and those reproduced or explained by a computed counter-example."""
+    card = scenario_scorecard_frame(thesis_claims, scenario_file, scenario, **inputs)
     stated = pd.crosstab(card["study"], card["stated_status"]).reindex(columns=list(STATUSES), fill_value=0)
-    theirs = pd.crosstab(card["study"], card[f"{scenario}_status"]).reindex(
-        columns=[REPRODUCED, scenarios.REPRODUCED_ON_VALIDATION, scenarios.FITTED, DIFFERS, NOT_COVERED],
-        fill_value=0)
+    known = [REPRODUCED, scenarios.REPRODUCED_ON_VALIDATION, scenarios.FITTED, DIFFERS, NOT_COVERED]
+    shown = sorted(set(card[f"{scenario}_status"]) - set(known))
+    theirs = pd.crosstab(card["study"], card[f"{scenario}_status"]).reindex(columns=known[:3] + shown + known[3:],
+                                                                            fill_value=0)
     table = pd.concat([stated.add_prefix("stated_"), theirs.add_prefix(f"{scenario}_")], axis=1)
-    table.columns = [c.replace(" ", "_") for c in table.columns]
-    table["reproduced_as_stated_or_on_validation"] = card.groupby("study").apply(
-        lambda g: int(((g["stated_status"] == REPRODUCED)
-                       | (g[f"{scenario}_status"] == scenarios.REPRODUCED_ON_VALIDATION)).sum()), include_groups=False)
+    table.columns = [c.replace(": ", "_").replace(" ", "_") for c in table.columns]
+    status = card[f"{scenario}_status"]
+    reproduced = (card["stated_status"] == REPRODUCED) | (status == scenarios.REPRODUCED_ON_VALIDATION)
+    explained = status.str.startswith(scenarios.EXPLAINED)
+    by_study = card.assign(reproduced=reproduced, accounted=reproduced | explained).groupby("study")
+    table["reproduced_as_stated_or_on_validation"] = by_study["reproduced"].sum().astype(int)
+    table["reproduced_or_explained"] = by_study["accounted"].sum().astype(int)
     table["total"] = card.groupby("study").size()
     table.loc["all"] = table.sum()
     return table.reset_index()

@@ -9,10 +9,15 @@ none, the documented assumptions (docs/assumptions.md). A named scenario (config
   configuration key (dotted path), value, standard uncertainty, unit, the rule and dataset that
   identified it, the claim ids it was ``fitted`` to and the disjoint claim ids that then test it
   (``validation``); only the second kind can count as reproduced;
+* ``explained`` (optional): thesis claims no input reconciles, each entry with the identification dataset
+  (under :data:`IDENTIFICATION_DIR`) whose computed ``status`` over ``claim`` says why (``explained: ...``,
+  a thesis inconsistency shown by a computed counter-example; or ``dependent: ...``, a claim computed
+  from another one); the scorecard takes the status from the dataset, never from the file;
 * ``overlay``: a configuration overlay merged onto the run's configuration.
 
 :func:`load` reads and checks a scenario: schema, every identified key present in the merged
-configuration with exactly the identified value, no claim both fitted (by any input) and validation, the merged
+configuration with exactly the identified value, no claim both fitted (by any input) and validation, no
+explained claim fitted or validation, the merged
 configuration valid (:func:`rotorabs.config.validate`). The workflow runs the thesis studies of a
 scenario under ``results/<name>/`` (``workflow/scenario.smk``); :func:`status_in` gives each
 claim's status in it for the scorecard (:func:`rotorabs.report.scenario_scorecard_frame`).
@@ -29,9 +34,15 @@ from rotorabs import config as config_files
 SCENARIO_SCHEMA = Path("config") / "schema" / "scenario.schema.yaml"
 """The schema of scenario files, relative to the repository."""
 
-FITTED, REPRODUCED_ON_VALIDATION = "fitted", "reproduced on validation"
-"""The statuses of a claim under identified inputs (here, not in :mod:`rotorabs.identify`: planning
-imports this module and must not import numpy; :mod:`rotorabs.identify` uses these)."""
+IDENTIFICATION_DIR = "results/identification"
+"""Where the identification jobs write, relative to the working directory: the datasets a scenario's inputs
+and explanations come from, computed once for every scenario (the workflow does not rerun them in one)."""
+
+FITTED, REPRODUCED_ON_VALIDATION, EXPLAINED = "fitted", "reproduced on validation", "explained"
+"""The statuses of a claim under identified inputs, and the start of an evidence dataset's status for a
+claim a computed counter-example explains (``explained: thesis inconsistency``). Here, not in
+:mod:`rotorabs.identify`: planning imports this module and must not import numpy; :mod:`rotorabs.identify`
+uses these."""
 
 
 def claim_ids(identified_inputs, kind: str) -> set[str]:
@@ -48,6 +59,7 @@ class Scenario:
     description: str
     identified: tuple[dict, ...]
     config: dict
+    explained: tuple[dict, ...] = ()
 
     @property
     def fitted_ids(self) -> set[str]:
@@ -95,9 +107,16 @@ def load(name: str, file, run_config: dict, base) -> Scenario:
         if both:
             problems.append(f"  {what}: identified[{i}] ({entry['key']}): claims both fitted (by this or another "
                             f"identified input) and validation: {both}")
+    tested = fitted | claim_ids(data["identified"], "validation")
+    for i, entry in enumerate(data.get("explained", [])):
+        both = sorted(tested & set(entry["claims"]))
+        if both:
+            problems.append(f"  {what}: explained[{i}] ({entry['dataset']}): claims also fitted or validation of an "
+                            f"identified input: {both}")
     if problems:
         raise config_files.ConfigError(f"invalid {what}; nothing was run:\n" + "\n".join(problems))
-    return Scenario(name, str(file), data["description"], tuple(data["identified"]), merged)
+    return Scenario(name, str(file), data["description"], tuple(data["identified"]), merged,
+                    tuple(data.get("explained", [])))
 
 
 def identified(file) -> tuple[dict, ...]:
@@ -105,13 +124,23 @@ def identified(file) -> tuple[dict, ...]:
     return tuple(config_files.read_yaml(file, "scenario file")["identified"])
 
 
-def status_in(claim_id: str, status: str, identified_inputs) -> str:
+def explained(file) -> tuple[dict, ...]:
+    """The explained entries of the scenario file ``file`` as written (none if it has no ``explained``)."""
+    return tuple(config_files.read_yaml(file, "scenario file").get("explained", []))
+
+
+def status_in(claim_id: str, status: str, identified_inputs, evidence=None) -> str:
     """A claim's status in a scenario with ``identified_inputs`` (:attr:`Scenario.identified`):
     ``fitted`` if an identified input was fitted to it, else its computed ``status`` (``reproduced``,
     ``differs``, ``not covered``), with ``reproduced`` named ``reproduced on validation`` for a claim
-    an identified input is validated on."""
+    an identified input is validated on. ``evidence``: claim id -> the status an explained entry's dataset
+    computed for it; a claim the scenario does not reproduce takes that status unless it is ``differs``
+    (the dataset's computation did not explain it)."""
     if claim_id in claim_ids(identified_inputs, "fitted"):
         return FITTED
     if status == "reproduced" and claim_id in claim_ids(identified_inputs, "validation"):
         return REPRODUCED_ON_VALIDATION
+    shown = (evidence or {}).get(claim_id)
+    if status != "reproduced" and shown not in (None, "differs"):
+        return shown
     return status

@@ -3,8 +3,10 @@ refusals of bad scenario files, and the scorecard columns on constructed claims 
 
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
+import xarray as xr
 import yaml
 
 from rotorabs import config as config_files
@@ -75,6 +77,10 @@ def write_scenario(tmp_path, **changes):
                                     "validation": d["identified"][0]["fitted"][:1]}]}, ["another identified input"]),
     (lambda d: {**d, "identified": [{**d["identified"][0], "key": "s2.table_5_3.nu_zta"}]}, ["no key 'nu_zta'"]),
     (lambda d: {**d, "colour": "red"}, ["colour"]),
+    (lambda d: {**d, "explained": [{**d["explained"][0], "claims": d["identified"][0]["validation"][:1]}]},
+     ["explained[0]", "also fitted or validation"]),
+    (lambda d: {**d, "explained": [{**d["explained"][0], "dataset": "results/s6/s6_nonlinear_spring.nc"}]},
+     ["dataset"]),
     (lambda d: {**d, "identified": [{**d["identified"][0], "uncertainty": 0.0}]}, ["uncertainty"]),
     (lambda d: {**d, "overlay": {"s2": {"table_5_3": {"nu_zeta": -1.0}}},
                 "identified": [{**d["identified"][0], "value": -1.0}]}, ["s2.table_5_3.nu_zeta"]),
@@ -111,3 +117,37 @@ def test_scenario_scorecard_columns_follow_the_fitted_and_validation_sets(tmp_pa
     # reproduced as stated (A.3) or on validation (A.2); the fitted A.1 does not count
     assert counts.loc["A", "reproduced_as_stated_or_on_validation"] == 2
     assert counts.loc["all", "reconciled_fitted"] == 1 and counts.loc["all", "total"] == 4
+
+
+def evidence(claims, statuses):
+    return xr.Dataset({"status": ("claim", np.array(statuses))}, coords={"claim": np.array(claims)})
+
+
+def test_explained_claims_take_the_status_their_dataset_computes(tmp_path):
+    """A claim of an explained entry takes its evidence dataset's status where the scenario does not
+    reproduce it, unless the dataset computed ``differs``; a reproduced claim stays reproduced; a claim
+    the file names and no dataset holds is an error."""
+    thesis = pd.DataFrame({"id": ["B.1", "B.2", "B.3", "B.4"], "study": "B", "quantity": "q", "thesis_value": 1.0,
+                           "unit": "%", "where": "6.2"})
+    scenario = tmp_path / "s.yaml"
+    data = {"description": "d", "overlay": {"x": 1}, "identified": [
+        {"key": "a.b", "value": 1.0, "uncertainty": 0.1, "unit": "1", "identified_by": "t", "fitted": ["B.4"],
+         "validation": []}],
+        "explained": [{"claims": ["B.1", "B.2", "B.3"], "shown_by": "rule r",
+                       "dataset": "results/identification/r.nc", "note": "n"}]}
+    scenario.write_text(yaml.safe_dump(data))
+    run = claims_table([("B.1", 2, "differs", ""), ("B.2", 2, "differs", ""), ("B.3", 1, "reproduced", ""),
+                        ("B.4", 1, "reproduced", "")])
+    shown = evidence(["B.1", "B.2", "B.3"], ["explained: thesis inconsistency", "differs",
+                                             "explained: thesis inconsistency"])
+    card = report.scenario_scorecard_frame(thesis, scenario, B=run, reconciled_B=run, evidence_0=shown)
+    assert card["reconciled_status"].tolist() == ["explained: thesis inconsistency", "differs", "reproduced", "fitted"]
+    assert card["identified_input"].tolist()[:3] == ["rule r (results/identification/r.nc)"] * 3
+    counts = report.scenario_counts_frame(thesis, scenario, B=run, reconciled_B=run, evidence_0=shown)
+    counts = counts.set_index("study")
+    assert counts.loc["B", "reconciled_explained_thesis_inconsistency"] == 1
+    assert counts.loc["B", "reproduced_as_stated_or_on_validation"] == 2  # B.3 and B.4 as stated
+    assert counts.loc["B", "reproduced_or_explained"] == 3
+    with pytest.raises(KeyError, match="B.3"):
+        report.scenario_scorecard_frame(thesis, scenario, B=run, reconciled_B=run,
+                                        evidence_0=evidence(["B.1", "B.2"], ["differs", "differs"]))

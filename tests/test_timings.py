@@ -25,3 +25,17 @@ def test_figure_jobs_are_one_rule_and_old_files_are_left_out(tmp_path):
     assert timings.rule_times(tmp_path)["s3_sweep"] == [1, 9.0, 8.0]
     text = timings.table(per_rule)
     assert "| figures | 2 | 5.00 | 4.00 |" in text and text.endswith("| total | 3 | 5.50 | 4.25 |")
+
+
+def test_scenario_jobs_are_counted_under_their_prefixed_rule(tmp_path):
+    """A scenario's benchmark files (results/<scenario>/benchmarks) count as its rules, <scenario>_<rule>."""
+    (tmp_path / "benchmarks").mkdir()
+    (tmp_path / "reconciled" / "benchmarks").mkdir(parents=True)
+    (tmp_path / "s2").mkdir()  # a results directory without benchmarks is no scenario
+    write(tmp_path / "benchmarks" / "s2_modal.tsv", 0.5, 0.25, 2000)
+    write(tmp_path / "reconciled" / "benchmarks" / "s2_modal.tsv", 0.75, 0.5, 2000)
+    write(tmp_path / "reconciled" / "benchmarks" / "figures_s2_modal.tsv", 1.0, 0.75, 2000)
+    dirs = timings.benchmark_dirs(tmp_path)
+    assert dirs == {"": tmp_path / "benchmarks", "reconciled_": tmp_path / "reconciled" / "benchmarks"}
+    assert timings.rule_times(dirs) == {"reconciled_figures": [1, 1.0, 0.75], "reconciled_s2_modal": [1, 0.75, 0.5],
+                                        "s2_modal": [1, 0.5, 0.25]}

@@ -127,7 +127,8 @@ def test_reconciled_scenario_runs_beside_the_stated_one(checkout):
     assert {"s2", "tables", "logs", "benchmarks"} <= written
     # the identification jobs ran once, for every scenario: their datasets are not under results/reconciled/
     assert {p.name for p in (checkout / "results/identification").iterdir()} == {
-        "s2_nu_zeta_identification.nc", "s4_chordwise_identification.nc"}
+        "s2_nu_zeta_identification.nc", "s4_chordwise_identification.nc",
+        *(Path(e["dataset"]).name for e in scenarios.explained(scenario_file))}
     assert not list((checkout / "results/reconciled").rglob("*identif*.nc"))
     assert not {"s3", "se", "s6", "s7", "figures"} - set(overlay) & written  # unchanged studies: the stated run's
     card = pd.read_csv(checkout / "results/tables/scorecard_scenarios.csv").set_index("id")
@@ -137,6 +138,17 @@ def test_reconciled_scenario_runs_beside_the_stated_one(checkout):
     assert set(validated["reconciled_status"]) <= {"reproduced on validation", "differs"}
     counts = pd.read_csv(checkout / "results/tables/scorecard_scenarios_counts.csv").set_index("study")
     assert counts.loc["all", "total"] == len(card) == 120
+    # explained claims carry the status their counter-example dataset computed (rotorabs.scenarios.status_in)
+    for entry in scenarios.explained(scenario_file):
+        shown = open_dataset(checkout / entry["dataset"])
+        computed = dict(zip(shown["claim"].values.astype(str), shown["status"].values.astype(str)))
+        for cid in entry["claims"]:
+            if card.loc[cid, "stated_status"] != "reproduced" and computed[cid] != "differs":
+                assert card.loc[cid, "reconciled_status"] == computed[cid]
+    assert card.loc["S7.energy_per_cycle", "reconciled_status"] == "explained: thesis inconsistency"
+    every = counts.loc["all"]
+    assert every["reproduced_or_explained"] == (every["reproduced_as_stated_or_on_validation"]
+                                                + every["reconciled_explained_thesis_inconsistency"])
     assert "As stated and reconciled" in (checkout / "results/report/report.html").read_text()
 
 

@@ -60,6 +60,25 @@ identified:
       - S4.chordwise_max.a=0.3
       - S4.chordwise_max.a=0.7
 
+# Claims no input reconciles: each dataset computes, per claim, whether a named thesis inconsistency
+# explains it (status "explained: thesis inconsistency", from its numbers) or the claim only follows from
+# another one ("dependent: not a validation"); the scorecard takes the status from the dataset.
+explained:
+  - claims: [S6.nonlinear_spring.lag_damping]
+    shown_by: rule s6_kink_counterexample
+    dataset: results/identification/s6_kink_counterexample.nc
+    note: >-
+      Eqs. 6.4/6.5 as printed put the static equilibrium on the kink (1.9 % lag damping); the thesis'
+      12 % is the tuned-branch value, which needs a static offset of about 0.047 R, not the 0.017 R of
+      Section 6.2.1: no kink position gives both
+  - claims: [S7.energy_per_cycle, S7.power]
+    shown_by: rule s7_damper_counterexample
+    dataset: results/identification/s7_damper_constant_counterexample.nc
+    note: >-
+      ~120 ft-lb comes back only with the damper constant referred to 1/rev in Eq. 7.1 and the absorber
+      amplitude of the omega_a-referenced model; either definition used consistently gives 83-84 ft-lb.
+      The power is that energy times 6.6 Hz
+
 overlay:
   s4:
     e: 0.00445

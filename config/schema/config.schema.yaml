@@ -484,7 +484,7 @@ properties:
   s6:
     type: object
     additionalProperties: false
-    required: [fluid_elastic, fluid_elastic_limits, nonlinear_spring, euler_spring, figures]
+    required: [fluid_elastic, fluid_elastic_limits, nonlinear_spring, kink_counterexample, euler_spring, figures]
     properties:
       fluid_elastic:
         type: object
@@ -517,6 +517,12 @@ properties:
           x_static: {$ref: "#/$defs/positive"}
           t_end: {$ref: "#/$defs/positive"}
           t_impulse: {$ref: "#/$defs/positive"}
+      kink_counterexample:
+        type: object
+        additionalProperties: false
+        required: [kink_fractions]
+        properties:
+          kink_fractions: {type: array, minItems: 1, uniqueItems: true, items: {$ref: "#/$defs/positive"}}
       euler_spring:
         type: object
         additionalProperties: false

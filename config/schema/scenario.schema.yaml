@@ -4,6 +4,8 @@ description: >-
   Another set of inputs for the thesis studies, run beside the stated one (results/<name>/...). Each
   identified input names where it goes in the configuration, its value and standard uncertainty, the
   job that identified it and the thesis claims it was fitted to and those that test it (disjoint).
+  Each explained entry names thesis claims that no input reconciles and the identification dataset whose
+  computed status (variable status over claim) shows why: a thesis inconsistency or a counter-example.
   The overlay (merged onto the run's configuration) is then checked against the study-matrix schema.
 type: object
 additionalProperties: false
@@ -26,4 +28,15 @@ properties:
         fitted: {type: array, minItems: 1, items: {type: string, minLength: 1}, uniqueItems: true}
         validation: {type: array, items: {type: string, minLength: 1}, uniqueItems: true}
         note: {type: string}
+  explained:
+    type: array
+    items:
+      type: object
+      additionalProperties: false
+      required: [claims, shown_by, dataset, note]
+      properties:
+        claims: {type: array, minItems: 1, items: {type: string, minLength: 1}, uniqueItems: true}
+        shown_by: {type: string, minLength: 1}                        # the rule that computes the dataset
+        dataset: {type: string, pattern: "^results/identification/[A-Za-z0-9_.-]+\\.nc$"}
+        note: {type: string, minLength: 1}
   overlay: {type: object, minProperties: 1}

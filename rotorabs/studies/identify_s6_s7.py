@@ -27,12 +27,13 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from rotorabs import scenarios
 from rotorabs.claims import default_tolerance, load_thesis_claims
 from rotorabs.datasets import variable
 from rotorabs.models import nonlinear_spring as ns
 from rotorabs.studies import s6, s7
 
-EXPLAINED = "explained: thesis inconsistency"
+EXPLAINED = f"{scenarios.EXPLAINED}: thesis inconsistency"
 """Status of a claim reproduced only under the named inconsistency."""
 DEPENDENT = "dependent: not a validation"
 """Status of a claim that is a function of another claim (S7.power = energy x frequency)."""

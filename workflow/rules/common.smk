@@ -10,7 +10,7 @@ sys.path.insert(0, workflow.basedir)
 from rotorabs import scenarios  # noqa: E402
 from rotorabs.config import check_grid_size, load as load_config, validate  # noqa: E402
 from rotorabs.signatures import check_call  # noqa: E402
-from rotorabs.timings import rule_times, table as rule_times_table  # noqa: E402
+from rotorabs.timings import benchmark_dirs, rule_times, table as rule_times_table  # noqa: E402
 
 # The configuration Snakemake merged (config/config.yaml, each --configfile overlay, --config) is read
 # again from the same files by the strict reader (duplicate keys, YTE templates and non-text files
@@ -82,13 +82,13 @@ def scenario_targets(name):
 RUN_STARTED = time.time()
 
 
-def print_rule_times(benchmarks="results/benchmarks"):
-    """After a run: the time each rule's jobs of this run took, read from their benchmark files, on the
-    console and in results/benchmarks/last_run.md."""
-    per_rule = rule_times(benchmarks, since=RUN_STARTED)
+def print_rule_times(results="results"):
+    """After a run: the time each rule's jobs of this run took (a scenario's too), read from their benchmark
+    files, on the console and in results/benchmarks/last_run.md."""
+    per_rule = rule_times(benchmark_dirs(results), since=RUN_STARTED)
     if per_rule:
         text = rule_times_table(per_rule)
-        Path(benchmarks, "last_run.md").write_text(f"Jobs of the last run (benchmark: files)\n\n{text}\n")
+        Path(results, "benchmarks", "last_run.md").write_text(f"Jobs of the last run (benchmark: files)\n\n{text}\n")
         print(f"Where the time went (jobs of this run, from their benchmark: files):\n{text}")
 
 

@@ -12,6 +12,11 @@ sys.path.insert(0, str(REPO))
 from rotorabs.config import load as load_config  # noqa: E402
 from rotorabs.provenance import solver_hash  # noqa: E402
 from rotorabs.report_pages import chapter_label, chapter_of, pages as report_pages  # noqa: E402
+# Identification jobs (rotorabs.identify) find the inputs the thesis leaves unstated and show what no input
+# explains. Their datasets (results/identification/) are what a scenario cites, the same for every scenario:
+# a scenario's module does not run them again (the Snakefile excludes their rules and leaves the directory
+# out of the module's replace_prefix).
+from rotorabs.scenarios import IDENTIFICATION_DIR  # noqa: E402
 
 
 def solver(*modules):
@@ -25,10 +30,6 @@ ENV = "../envs/rotorabs.yaml"  # the software environment of every rule (snakema
 # unlock the figure jobs and publish, which then overlap the figures), then figure jobs by size
 # (family_priority), the report last (a rule without priority has 0).
 BEFORE_FIGURES = 1000
-# Identification jobs (rotorabs.identify) find the inputs the thesis leaves unstated. Their datasets are
-# the evidence a scenario cites, the same for every scenario: a scenario's module does not run them again
-# (the Snakefile excludes their rules and leaves this directory out of the module's replace_prefix).
-IDENTIFICATION_DIR = "results/identification"
 
 
 def repo_file(path):

@@ -4,6 +4,7 @@ S6 = config["s6"]
 S6_SOLVER = solver("rotorabs.studies.s6")
 S6_DATA = {k: f"results/s6/s6_{k}.nc" for k in ("fluid_elastic", "nonlinear_spring", "euler_spring")}
 S6_FIGURE_DATA = {f"s6_{k}": {k: path} for k, path in S6_DATA.items()}  # family s6_<dataset> draws <dataset>
+S6_KINK_COUNTEREXAMPLE = f"{IDENTIFICATION_DIR}/s6_kink_counterexample.nc"
 figure_families("s6", S6_FIGURE_DATA.get, lambda c: c["s6"])
 REPORT_CLAIMS["S6"] = "results/tables/claims_s6.csv"
 S6_TABLES = [table("rotorabs.studies.s6.claims", REPORT_CLAIMS["S6"], kwargs=S6["fluid_elastic_limits"],
@@ -45,6 +46,30 @@ rule s6_nonlinear_spring:
         "results/logs/s6_nonlinear_spring.log",
     benchmark:
         "results/benchmarks/s6_nonlinear_spring.tsv"
+    priority: BEFORE_FIGURES
+    conda:
+        ENV
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s6_kink_counterexample:
+    """Piecewise-spring lag damping and static offset vs the kink position: no kink gives the thesis' 12 % and its
+    0.017 R static offset together (claim S6.nonlinear_spring.lag_damping; rotorabs.studies.identify_s6_s7)."""
+    input:
+        rotor=ROTORS["bo105"],
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        S6_KINK_COUNTEREXAMPLE,
+    params:
+        function="rotorabs.studies.identify_s6_s7.kink_curve",
+        kwargs=plain({**S6["nonlinear_spring"], **S6["kink_counterexample"]}),
+        title="S6 piecewise spring: lag damping and static offset vs the kink position (counter-example)",
+        solver=solver("rotorabs.studies.identify_s6_s7"),
+    log:
+        "results/logs/s6_kink_counterexample.log",
+    benchmark:
+        "results/benchmarks/s6_kink_counterexample.tsv"
     priority: BEFORE_FIGURES
     conda:
         ENV

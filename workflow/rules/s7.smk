@@ -2,6 +2,7 @@
 S7 = config["s7"]
 S7_SOLVER = solver("rotorabs.studies.s7")
 S7_DATA = {k: f"results/s7/s7_{k}.nc" for k in ("energy", "power_map")}
+S7_DAMPER_COUNTEREXAMPLE = f"{IDENTIFICATION_DIR}/s7_damper_constant_counterexample.nc"
 figure_families("s7", lambda family: S7_DATA, lambda c: c["s7"])
 REPORT_CLAIMS["S7"] = "results/tables/claims_s7.csv"
 S7_TABLES = [table("rotorabs.studies.s7.claims", REPORT_CLAIMS["S7"], energy_ds="energy",
@@ -23,6 +24,30 @@ rule s7_energy:
         "results/logs/s7_energy.log",
     benchmark:
         "results/benchmarks/s7_energy.tsv"
+    priority: BEFORE_FIGURES
+    conda:
+        ENV
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s7_damper_counterexample:
+    """Eq. 7.1 under the damper-constant definitions: the thesis' 120 ft-lb only where two are mixed (claims
+    S7.energy_per_cycle, S7.power; rotorabs.studies.identify_s6_s7)."""
+    input:
+        rotor=ROTORS["bo105"],
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        S7_DAMPER_COUNTEREXAMPLE,
+    params:
+        function="rotorabs.studies.identify_s6_s7.damper_constant_alternatives",
+        kwargs=plain(S7["energy"]),
+        title="S7 energy per cycle under the damper-constant definitions (counter-example)",
+        solver=solver("rotorabs.studies.identify_s6_s7"),
+    log:
+        "results/logs/s7_damper_counterexample.log",
+    benchmark:
+        "results/benchmarks/s7_damper_counterexample.tsv"
     priority: BEFORE_FIGURES
     conda:
         ENV

@@ -39,8 +39,9 @@ IDENTIFICATION_DIR = "results/identification"
 and explanations come from, computed once for every scenario (the workflow does not rerun them in one)."""
 
 FITTED, REPRODUCED_ON_VALIDATION, EXPLAINED = "fitted", "reproduced on validation", "explained"
-"""The statuses of a claim under identified inputs, and the start of an evidence dataset's status for a
-claim a computed counter-example explains (``explained: thesis inconsistency``). Here, not in
+THESIS_INCONSISTENCY = f"{EXPLAINED}: thesis inconsistency"
+"""The statuses of a claim under identified inputs, the start of an evidence dataset's status for a
+claim a computed counter-example explains, and that status for a thesis inconsistency. Here, not in
 :mod:`rotorabs.identify`: planning imports this module and must not import numpy; :mod:`rotorabs.identify`
 uses these."""
 

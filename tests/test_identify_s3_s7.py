@@ -79,6 +79,26 @@ def test_s3_exact_solution_solves_both_statements_and_needs_a_negative_first_mom
     assert sol["s_beta_star"] == pytest.approx(b / e)
 
 
+def test_s3_alpha_f_counterexample_explains_only_an_impossible_pair():
+    """The thesis' pair needs S* < 1 and is explained; a pair the model itself produces (at S* = 1.5 and a
+    10 % stiffer blade) is not: its claims are reproduced or, moved out of tolerance, differ."""
+    ds = identify_s3.alpha_f_counterexample(CLAIMS)
+    check_conventions(ds)
+    assert float(ds["required_s_beta_star"]) < float(ds["minimum_s_beta_star"]) == 1.0
+    assert list(ds["status"].values) == ["explained: thesis inconsistency"] * 2
+    assert (np.abs(ds["model_value"] - ds["thesis_value"]) > ds["tolerance"]).all()  # as stated, both differ
+    model = identify_s3.alpha_f_model(free=("lag_frequency_factor",))
+    own = model(np.array([[1.1]]))[0]
+    joint = identify_s3.exact_solution(alpha_f=own)
+    assert joint["s_beta_star"] == pytest.approx(identify_s3.DEFAULT_S_BETA_STAR, rel=1e-9)  # a real blade
+    frame = CLAIMS.copy()
+    for cid, value in zip(identify_s3.FITTED_IDS, (own[0], 1.05 * own[1])):
+        frame.loc[frame["id"] == cid, "thesis_value"] = f"{value:.4f}"
+    consistent = identify_s3.alpha_f_counterexample(frame)
+    assert float(consistent["required_s_beta_star"]) >= 1.0
+    assert "explained: thesis inconsistency" not in set(consistent["status"].values)
+
+
 @pytest.fixture(scope="module")
 def s3_one_parameter():
     return identify_s3.study(CLAIMS, free=("lag_frequency_factor",), n_starts=2, profile_points=0,

@@ -64,6 +64,13 @@ identified:
 # explains it (status "explained: thesis inconsistency", from its numbers) or the claim only follows from
 # another one ("dependent: not a validation"); the scorecard takes the status from the dataset.
 explained:
+  - claims: [S3.alpha_f.at_540rpm, S3.alpha_f.at_830rpm]
+    shown_by: rule s3_alpha_f_counterexample
+    dataset: results/identification/s3_alpha_f_counterexample.nc
+    note: >-
+      Eq. 3.84 gives both statements (1.5 at 540 RPM, 0.5 at 830 RPM) only with e S* < 0, a blade whose
+      mass lies inboard of its hinge (S* = -0.92; any real blade has S* >= 1): the range reads as rounded,
+      not computed; the lag-frequency fit on the two is not identifiable (docs/identification_s3_s7.md)
   - claims: [S6.nonlinear_spring.lag_damping]
     shown_by: rule s6_kink_counterexample
     dataset: results/identification/s6_kink_counterexample.nc

@@ -46,6 +46,7 @@ from rotorabs.identify import (
     score_validation,
 )
 from rotorabs.models import ground_resonance as gr
+from rotorabs.scenarios import THESIS_INCONSISTENCY
 from rotorabs.studies import s3
 
 LAG_FREQUENCY_FACTOR = Parameter("lag_frequency_factor", 0.5, 2.0, units="1")
@@ -115,6 +116,46 @@ def exact_solution(rotor="afdd", rpm=TARGET_RPM, alpha_f=(1.5, 0.5), tuning_rpm=
     w, b = np.linalg.solve(A, rhs)
     return {"omega_zeta0_squared": float(w), "lag_frequency_hz": float(np.sqrt(w) / (2 * np.pi)) if w >= 0 else np.nan,
             "e_s_star": float(b), "s_beta_star": float(b / e), "e": float(e)}
+
+
+def alpha_f_counterexample(thesis_claims, rotor="afdd", tuning_rpm=750.0) -> xr.Dataset:
+    """Whether any blade gives both ``alpha_f`` statements of Section 3.5 (the computed counter-example).
+
+    :func:`exact_solution` solves Eq. 3.84 for the two statements together; a physical blade has
+    ``S* >= 1`` (:data:`S_BETA_STAR`'s lower bound: its mass lies between hinge and tip). Over ``claim``
+    (:data:`FITTED_IDS`): ``thesis_value``, ``model_value`` (Eq. 3.84 at the rotor file's inputs and
+    ``S* = 1.5``), ``tolerance`` and ``status``: ``reproduced`` within tolerance, else
+    ``explained: thesis inconsistency`` when the joint solution needs ``S* < 1`` (or an imaginary
+    non-rotating lag frequency), else ``differs``. Scalars: the joint solution's
+    ``required_s_beta_star``, ``required_lag_frequency`` (Hz) and ``e_s_star``. ``tuning_rpm``: alpha_f = 1 there.
+    """
+    printed = load_thesis_claims(thesis_claims).set_index("id")["thesis_value"]
+    thesis = np.array([float(printed[c]) for c in FITTED_IDS])
+    model = alpha_f_model(rotor, TARGET_RPM, tuning_rpm, free=())(np.empty((1, 0)))[0]
+    joint = exact_solution(rotor, TARGET_RPM, thesis, tuning_rpm)
+    impossible = joint["s_beta_star"] < S_BETA_STAR.lower or not np.isfinite(joint["lag_frequency_hz"])
+    tol = np.array([default_tolerance(str(printed[c])) for c in FITTED_IDS])
+    within = np.abs(model - thesis) <= tol + 1e-12
+    status = np.where(within, "reproduced", THESIS_INCONSISTENCY if impossible else DIFFERS)
+    C = ("claim",)
+    ds = xr.Dataset(
+        {
+            "thesis_value": variable(thesis, C, "1", "alpha_f stated in thesis Section 3.5"),
+            "model_value": variable(model, C, "1", "alpha_f by Eq. 3.84 at the rotor file's inputs, S* = 1.5"),
+            "tolerance": variable(tol, C, "1", "claims tolerance"),
+            "status": variable(status, C, "1", "reproduced, explained: thesis inconsistency, or differs"),
+            "required_s_beta_star": variable(joint["s_beta_star"], (), "1",
+                                             "S* = S_beta (R - e) / I_beta that gives both statements"),
+            "required_lag_frequency": variable(joint["lag_frequency_hz"], (), "Hz",
+                                               "non-rotating lag frequency that gives both statements"),
+            "e_s_star": variable(joint["e_s_star"], (), "1", "e S* that gives both statements"),
+            "minimum_s_beta_star": variable(S_BETA_STAR.lower, (), "1", "smallest S* of a physical blade"),
+        },
+        coords={"claim": variable(np.array(FITTED_IDS), C, "1", "thesis claim id"),
+                "rotor_speed": variable(np.array(TARGET_RPM), C, "min-1", "rotor speed of the statement")},
+    )
+    ds["tuning_rpm"] = variable(float(tuning_rpm), (), "min-1", "rotor speed where alpha_f = 1")
+    return ds
 
 
 def validation_sweep(lag_frequency_factor=1.0, s_beta_star=DEFAULT_S_BETA_STAR, rotor="afdd", rpm=None,

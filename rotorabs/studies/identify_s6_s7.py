@@ -33,7 +33,7 @@ from rotorabs.datasets import variable
 from rotorabs.models import nonlinear_spring as ns
 from rotorabs.studies import s6, s7
 
-EXPLAINED = f"{scenarios.EXPLAINED}: thesis inconsistency"
+EXPLAINED = scenarios.THESIS_INCONSISTENCY
 """Status of a claim reproduced only under the named inconsistency."""
 DEPENDENT = "dependent: not a validation"
 """Status of a claim that is a function of another claim (S7.power = energy x frequency)."""

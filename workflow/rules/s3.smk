@@ -4,6 +4,7 @@ S3_SOLVER = solver("rotorabs.studies.s3")
 S3_SWEEP = {k: S3[k] for k in ("rpm", "tuning_rpm", "label_rpm")}
 S3_DATA = {k: f"results/s3/s3_{k}.nc" for k in ("sweep", "baseline", "sensitivity")}
 S3_CASES = {"sweep": S3_DATA["sweep"], "baseline": S3_DATA["baseline"]}
+S3_ALPHA_F_COUNTEREXAMPLE = f"{IDENTIFICATION_DIR}/s3_alpha_f_counterexample.nc"
 figure_families("s3", lambda family: S3_CASES, lambda c: c["s3"])
 REPORT_CLAIMS["S3"] = "results/tables/claims_s3.csv"
 S3_TABLES = [
@@ -14,6 +15,30 @@ S3_TABLES = [
     table("rotorabs.studies.s3.claims", REPORT_CLAIMS["S3"], sweep="sweep", baseline="baseline",
           thesis_claims="thesis_claims"),
 ]
+
+
+rule s3_alpha_f_counterexample:
+    """Eq. 3.84 solved for both alpha_f statements of Section 3.5 at once: the blade it needs (S* < 1) does not
+    exist (claims S3.alpha_f.*; rotorabs.studies.identify_s3)."""
+    input:
+        rotor=ROTORS["afdd"],
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        S3_ALPHA_F_COUNTEREXAMPLE,
+    params:
+        function="rotorabs.studies.identify_s3.alpha_f_counterexample",
+        kwargs=plain({"tuning_rpm": S3["tuning_rpm"]}),
+        title="S3 alpha_f statements of Section 3.5: the blade both need (counter-example)",
+        solver=solver("rotorabs.studies.identify_s3"),
+    log:
+        "results/logs/s3_alpha_f_counterexample.log",
+    benchmark:
+        "results/benchmarks/s3_alpha_f_counterexample.tsv"
+    priority: BEFORE_FIGURES
+    conda:
+        ENV
+    script:
+        "../scripts/compute_dataset.py"
 
 
 rule s3_sweep:

@@ -36,8 +36,8 @@ def tip(rot, q):
 
 def bench_response_and_trim(n_elements):
     t_trim, trim_ds = best_of(lambda: s5.bo105_baseline_trim(n_elements=n_elements), repeat=2)
-    setup = s5._Setup("bo105", n_elements, 8)
-    controls, alpha_s, mu_inf, induced = s5._state(trim_ds)
+    setup = s5.RotorSetup("bo105", n_elements, 8)
+    controls, alpha_s, mu_inf, induced = s5.trim_state(trim_ds)
     rot = setup.baseline
     flight = rot.flight(mu_inf, alpha_s, induced)
     t_hb, res = best_of(lambda: rot.respond(controls, flight, 5), repeat=5)
@@ -75,8 +75,8 @@ def bench_absorber_case():
     """One absorber case (a = 0.7, zeta_a = 0.3, alpha_m = 0.05): the number of revolutions to the steady state is
     set by the least damped mode, not only by the first lag mode that the absorber damps."""
     trim_ds = s5.bo105_baseline_trim()
-    setup = s5._Setup("bo105", 6, 8)
-    controls, alpha_s, mu_inf, induced = s5._state(trim_ds)
+    setup = s5.RotorSetup("bo105", 6, 8)
+    controls, alpha_s, mu_inf, induced = s5.trim_state(trim_ds)
     system = setup.system(0.05, 0.7, 0.3)
     rot = setup.build(system, 0.05)
     flight = rot.flight(mu_inf, alpha_s, induced)

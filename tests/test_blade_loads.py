@@ -7,7 +7,7 @@ import pytest
 from rotorabs import rotors
 from rotorabs.models.blade import absorber, aero, beam, inflow, loads, modes
 from rotorabs.models.blade import harmonic_balance as hb
-from rotorabs.models.blade.aero import _interpolation as aero_interpolation
+from rotorabs.models.blade.aero import hermite_interpolation as aero_interpolation
 
 ROTOR = rotors.load("bo105")
 DATA = rotors.blade_section(ROTOR)

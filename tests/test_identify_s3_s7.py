@@ -179,7 +179,7 @@ def s6_curve():
 
 
 def test_s6_log_decrement_matches_the_linear_eigen_response(s6_curve):
-    system, _ = s6._rotor_system("bo105", 0.3, 0.05, 0.3, 0.7)
+    system, _ = s6.rotor_system("bo105", 0.3, 0.05, 0.3, 0.7)
     H = system.M[0, 0] * system.omega_zeta * np.radians(1.0)
     t = np.linspace(0.0, 6.5, 2001)
     # kink well inboard: the motion stays on the tuned branch, i.e. the constant tuned spring

@@ -100,7 +100,7 @@ def test_baseline_is_the_small_absorber_limit(bo_sweep):
 def test_baseline_hub_loads_are_the_trim(bo_trim, bo_sweep):
     """The sweep's steady hub loads at the held controls are those of the trim (independent
     re-solution), so the trim residuals vanish with them."""
-    setup = s5._Setup("bo105", 6, 8)
+    setup = s5.RotorSetup("bo105", 6, 8)
     steady = {k: bo_sweep[f"hub_{k}"].sel(alpha_m=0.0, harmonic=0).isel(a=0, zeta_a=0).values
               for k in ("forces", "moments")}
     assert bo_sweep.hub_forces.attrs["units"] == "lbf" and bo_sweep.hub_moments.attrs["units"] == "ft lbf"
@@ -144,7 +144,7 @@ def test_waterbed_frf():
     for d in ("lag", "flap"):
         assert float(with_abs.sel(output=d, input=d).imag.max()) < 1e-12
     # energy per cycle: input power of the tip lag force = power dissipated in the absorber damper
-    setup = s5._Setup("bo105", 6, 8)
+    setup = s5.RotorSetup("bo105", 6, 8)
     system = setup.system(0.05, 0.7, 0.3)
     b = system.beam
     tip = int(np.flatnonzero(b.free == b.dof("lag", 0, -1))[0])

@@ -83,7 +83,7 @@ def quantities(rotor, rpm, *, design_rpm=720.0, tuning_rpm=750.0) -> dict:
     diverged, in 1/s; ``min_damping_ratio`` at ``design_rpm`` (RPM). ``rotor`` as in
     :func:`rotorabs.studies.s3.rpm_sweep`.
     """
-    values = s3._values(rotor)
+    values = s3.parameter_values(rotor)
     rpm = np.asarray(rpm, dtype=float)
     kept = rpm[~model.absorber_frequency_ratio(values, rpm, tuning_rpm)[1]]
     omega = kept * np.pi / 30

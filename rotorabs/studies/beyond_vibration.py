@@ -105,20 +105,20 @@ def vibration_sweep(alpha_f=None, a=STATIONS, zeta_a=ZETA_A, alpha_m=ALPHA_M, *,
     zeta_a, alpha_m = float(zeta_a), float(alpha_m)
     if not alpha_m > 0.0:
         raise ValueError("alpha_m must be positive (the baseline blade is in the dataset already)")
-    setup = s5._Setup(rotor, n_elements, n_modes)
+    setup = s5.RotorSetup(rotor, n_elements, n_modes)
     d = setup.data
     af = tuning_grid(setup.nu_lag, n_alpha_f) if alpha_f is None else np.atleast_1d(np.asarray(alpha_f, float))
     a_ = np.atleast_1d(np.asarray(a, dtype=float))
     nb = setup.params.n_blades
     if n_psi % nb:
         raise ValueError("n_psi must be a multiple of the number of blades")
-    controls, alpha_s, mu_inf, induced = s5._state(trim)
+    controls, alpha_s, mu_inf, induced = s5.trim_state(trim)
     flight = setup.baseline.flight(mu_inf, alpha_s, induced)
     psi = 2.0 * np.pi * np.arange(n_psi) / n_psi
     r = np.array([float(d.section.x[0])])  # the hub loads need the root only
     radius = d.radius if setup.rotor.parameters["radius"].units == "ft" else d.radius / FOOT
 
-    base = s5._case(setup, setup.baseline, controls, flight, n_harmonics, psi, r)["hub"]  # (2, 6)
+    base = s5.response_case(setup, setup.baseline, controls, flight, n_harmonics, psi, r)["hub"]  # (2, 6)
     hub = np.empty((len(af), len(a_), 2, 6))
     residual = np.empty((len(af), len(a_)))
     shape = (len(af), len(a_))
@@ -133,7 +133,7 @@ def vibration_sweep(alpha_f=None, a=STATIONS, zeta_a=ZETA_A, alpha_m=ALPHA_M, *,
                 system = absorber.blade_with_absorber(d.section, n_elements, aj, zeta_a, alpha_m, fi, setup.nu_lag,
                                                       static_offset=STATIC_OFFSET, collective=d.collective,
                                                       precone=d.precone)
-                out = s5._case(setup, setup.build(system, alpha_m), controls, flight, n_harmonics, psi, r)
+                out = s5.response_case(setup, setup.build(system, alpha_m), controls, flight, n_harmonics, psi, r)
             hub[i, j] = out["hub"]  # steady and 4/rev amplitudes, lbf and ft lbf
             residual[i, j] = out["hb_residual"]
     index = hub_load_index(hub[:, :, 1, :3], hub[:, :, 1, 3:], radius)

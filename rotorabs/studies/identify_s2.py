@@ -49,7 +49,7 @@ def split(cases: pd.DataFrame) -> Identification:
 def damping_model(cases: pd.DataFrame):
     """Batch model: ``nu_zeta`` vectors ``(k, 1)`` -> rigid-blade lag damping ratios (fractions) of ``cases``,
     ``(k, n)``."""
-    return lambda theta: s2._case_damping(cases, np.asarray(theta)[:, 0]) / 100.0  # percent -> fraction
+    return lambda theta: s2.case_damping(cases, np.asarray(theta)[:, 0]) / 100.0  # percent -> fraction
 
 
 def study(thesis_claims, bounds=(NU_ZETA.lower, NU_ZETA.upper), n_starts: int = 8,

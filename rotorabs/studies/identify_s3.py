@@ -83,7 +83,7 @@ def alpha_f_model(rotor="afdd", rpm=TARGET_RPM, tuning_rpm=750.0, free=("lag_fre
     """Batch model ``theta (k, len(free)) -> alpha_f (k, len(rpm))`` by Eq. 3.84
     (:func:`rotorabs.models.ground_resonance.absorber_frequency_ratio`); the parameters not ``free``
     take ``fixed`` (default: factor 1, ``S* = 1.5``). A diverged point (``alpha_f`` undefined) gives 0."""
-    values = s3._values(rotor)
+    values = s3.parameter_values(rotor)
     fixed = {"lag_frequency_factor": 1.0, "s_beta_star": DEFAULT_S_BETA_STAR, **(fixed or {})}
     fixed = {k: v for k, v in fixed.items() if k not in free}
     rpm = np.asarray(rpm, dtype=float)
@@ -106,7 +106,7 @@ def exact_solution(rotor="afdd", rpm=TARGET_RPM, alpha_f=(1.5, 0.5), tuning_rpm=
     speed ``W`` (rad/s): linear in ``(w, b)``. Returns ``lag_frequency_hz`` (NaN when ``w < 0``),
     ``omega_zeta0_squared`` (rad^2/s^2), ``e_s_star`` (``e S*``), ``s_beta_star`` (``b / e``) and ``e``.
     """
-    values = s3._values(rotor)
+    values = s3.parameter_values(rotor)
     e = values["hinge_offset"] / (values["radius"] - values["hinge_offset"])
     W = np.asarray(rpm, dtype=float) * np.pi / 30
     Wt = tuning_rpm * np.pi / 30
@@ -164,7 +164,7 @@ def validation_sweep(lag_frequency_factor=1.0, s_beta_star=DEFAULT_S_BETA_STAR, 
     (one row per case, ``instability_removed``) with the baseline at the same inputs."""
     rpm = np.linspace(200.0, 1000.0, 321) if rpm is None else np.asarray(rpm, dtype=float)
     grid = TABLE_3_5 if grid is None else grid
-    values = s3._values(rotor)
+    values = s3.parameter_values(rotor)
     values = {**values, "lag_frequency_nonrotating": values["lag_frequency_nonrotating"] * lag_frequency_factor}
     sweep = s3.rpm_sweep(rpm, grid["a"], grid["zeta_a"], grid["alpha_m"], tuning_rpm=tuning_rpm,
                          label_rpm=label_rpm, s_beta_star=s_beta_star, rotor=values)
@@ -221,7 +221,7 @@ def study(thesis_claims, rotor="afdd", free=("lag_frequency_factor", "s_beta_sta
     ids = list(FITTED_IDS + VALIDATION_IDS)
     C = ("claim",)
     exact = exact_solution(rotor, TARGET_RPM, [float(printed[c]) for c in FITTED_IDS], tuning_rpm)
-    base_hz = s3._values(rotor)["lag_frequency_nonrotating"]
+    base_hz = s3.parameter_values(rotor)["lag_frequency_nonrotating"]
     K = ("case",)
     case_labels = [f"a={r.a:g} zeta_a={r.zeta_a:g} alpha_m={r.alpha_m:g}" for r in table.itertuples()]
     extra = {
@@ -281,7 +281,7 @@ def stabilization_scan(lag_frequency_factors, s_beta_star=DEFAULT_S_BETA_STAR, r
     af = alpha_f_model(rotor, TARGET_RPM, tuning_rpm, ("lag_frequency_factor",),
                        {"s_beta_star": s_beta_star})(factors[:, None])
     F = ("lag_frequency_factor",)
-    base_hz = s3._values(rotor)["lag_frequency_nonrotating"]
+    base_hz = s3.parameter_values(rotor)["lag_frequency_nonrotating"]
     return xr.Dataset(
         {"lag_frequency_nonrotating": variable(base_hz * factors, F, "Hz", "non-rotating lag frequency"),
          "cases_stabilized": variable(count, F, "1", "Table 3-5 cases that remove the baseline instability"),

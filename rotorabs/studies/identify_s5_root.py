@@ -122,7 +122,7 @@ def model(table: pd.DataFrame, rotor="bo105", n_elements=6, static_offset=s5_mod
         out[:, ~rigid] = ds["lag_damping_ratio"].values[(slice(None),) + index]
         if rigid.any():
             nu = ds["lag_frequency_baseline"].values
-            out[:, rigid] = s2._case_damping(table[rigid], nu) / 100.0  # percent -> fraction
+            out[:, rigid] = s2.case_damping(table[rigid], nu) / 100.0  # percent -> fraction
         return out
 
     return predict
@@ -242,7 +242,7 @@ def response_validation(root_offset: float, thesis_claims, rotor="bo105", claim_
     for label, rot, fe in cases_:
         t = s5_response.bo105_baseline_trim(flat_plate=fe, rotor=rot)
         # the unrounded values behind s5_response.percentages_frame (which rounds to 2 decimals)
-        quantities = s5_response._quantities(s5_response.bo105_absorber_sweep(trim=t, rotor=rot, **sweep))
+        quantities = s5_response.thesis_percentages(s5_response.bo105_absorber_sweep(trim=t, rotor=rot, **sweep))
         out[label] = pd.Series({q["claim"]: q["computed"] for q in quantities if q["claim"]})
     rows = []
     for cid in claim_ids:

@@ -134,8 +134,8 @@ def bo105_study(thesis_claims, mu=0.35, n_elements=6, n_modes=8, n_harmonics=5, 
     if root_offset is not None:
         from rotorabs.studies.identify_s5_root import rotor_variant
         rotor = rotor_variant(root_offset, rotor)
-    setup = s5_response._Setup(rotor, n_elements, n_modes)
-    vehicle = s5_response._bo105_vehicle(setup, trim.FLAT_PLATE_AREA)
+    setup = s5_response.RotorSetup(rotor, n_elements, n_modes)
+    vehicle = s5_response.bo105_vehicle(setup, trim.FLAT_PLATE_AREA)
     grid = np.linspace(FLAT_PLATE.lower, FLAT_PLATE.upper, n_grid)
     values, thrust = _trim_curve(setup, vehicle, mu, grid, n_harmonics)
     spec = bo105_split()
@@ -237,14 +237,14 @@ def hart1_study(thesis_claims, weights_n=(HART1_WEIGHT.lower, 3300.0, HART1_WEIG
     tail-rotor thrust grow monotonically with ``f_e/A``, so its bounds carry their extremes in ``f_e/A``.
     """
     claims = load_thesis_claims(thesis_claims).set_index("id")
-    setup = s5_response._Setup(rotor, n_elements, n_modes, reference=reference_rotor)
+    setup = s5_response.RotorSetup(rotor, n_elements, n_modes, reference=reference_rotor)
     weights, fes = np.asarray(weights_n, float), np.asarray(flat_plates, float)
     out = np.full((6, weights.size, fes.size), np.nan)
     initial = None
     for i, w in enumerate(weights):
         order = range(fes.size) if i % 2 == 0 else range(fes.size - 1, -1, -1)
         for j in order:
-            v = s5_response._hart1_vehicle(setup, float(fes[j]), float(w), reference_rotor)
+            v = s5_response.hart1_vehicle(setup, float(fes[j]), float(w), reference_rotor)
             t = trim.trim(setup.baseline, v, mu, initial=initial, n_harmonics=n_harmonics)
             initial = t.values
             out[:5, i, j] = np.degrees(t.values[:5])

@@ -62,7 +62,7 @@ def kink_curve(thesis_claims=None, kink_fractions=KINK_FRACTIONS, rotor="bo105",
     """
     printed = "12" if thesis_claims is None else load_thesis_claims(thesis_claims).set_index("id").loc[
         S6_CLAIM, "thesis_value"]
-    system, _ = s6._rotor_system(rotor, a, alpha_m, zeta_a, nu_zeta)
+    system, _ = s6.rotor_system(rotor, a, alpha_m, zeta_a, nu_zeta)
     R = system.R
     H = system.M[0, 0] * system.omega_zeta * np.radians(impulse_lag_deg)
     fractions = np.asarray(kink_fractions, dtype=float)
@@ -159,7 +159,7 @@ def damper_constant_alternatives(thesis_claims=None, rotor="bo105", a=0.7, alpha
     claims = None if thesis_claims is None else load_thesis_claims(thesis_claims).set_index("id")["thesis_value"]
     printed = ({"S7.energy_per_cycle": "120", "S7.power": "1000"} if claims is None
                else {c: claims[c] for c in S7_CLAIMS})
-    r, (m, R, Om) = s7._rotor(rotor)
+    r, (m, R, Om) = s7.rotor_scales(rotor)
     omega_a = alpha_f * nu_zeta * Om
     zeta_eff = zeta_a * Om / omega_a
     X0, c0, E0 = (float(v) for v in s7.closed_form(m, R, Om, a, zeta_a, alpha_m, alpha_f, nu_zeta, lag_amplitude_deg))

@@ -127,7 +127,7 @@ def table_5_3_cases(thesis_claims) -> pd.DataFrame:
     })
 
 
-def _case_damping(cases: pd.DataFrame, nu_zeta):
+def case_damping(cases: pd.DataFrame, nu_zeta):
     """Lag damping (percent) of each case row for each ``nu_zeta``: shape ``(n_nu, n_cases)``."""
     nu = np.atleast_1d(np.asarray(nu_zeta, dtype=float))[:, None]
     a, za, am = (cases[k].to_numpy()[None, :] for k in ("a", "zeta_a", "alpha_m"))
@@ -146,7 +146,7 @@ def identify_nu_zeta(cases: pd.DataFrame, bounds=(0.6, 0.85)) -> float:
     thesis = cases["thesis"].to_numpy()
     from scipy.optimize import minimize_scalar  # here: only this job needs scipy.optimize
 
-    res = minimize_scalar(lambda nu: np.sum((_case_damping(cases, nu)[0] - thesis) ** 2),
+    res = minimize_scalar(lambda nu: np.sum((case_damping(cases, nu)[0] - thesis) ** 2),
                           bounds=bounds, method="bounded", options={"xatol": 1e-6})
     return float(res.x)
 
@@ -161,7 +161,7 @@ def table_5_3(cases: pd.DataFrame, nu_zeta: dict[str, float]) -> xr.Dataset:
     """
     roles = list(nu_zeta)
     nu = np.array([nu_zeta[r] for r in roles], dtype=float)
-    damping = _case_damping(cases, nu).T / 100.0
+    damping = case_damping(cases, nu).T / 100.0
     thesis = cases["thesis"].to_numpy() / 100.0
     dims = ("case", "nu_zeta")
     case_attrs = {"a": "absorber radial position / rotor radius", "zeta_a": "absorber damping ratio",

@@ -50,7 +50,7 @@ def rpm_sweep(rpm, a=0.0, zeta_a=0.0, alpha_m=0.0, tuning_rpm=750.0, label_rpm=5
     grid = parameter_grid(a=a, zeta_a=zeta_a, alpha_m=alpha_m)
     v = grid.values
     rpm = np.asarray(rpm, dtype=float)
-    values = _values(rotor)
+    values = parameter_values(rotor)
     res = model.sweep(values, rpm, v["a"], v["zeta_a"], v["alpha_m"], tuning_rpm=tuning_rpm,
                       label_rpm=label_rpm, s_beta_star=s_beta_star)
     dims = grid.dims + ("rpm",)
@@ -88,7 +88,7 @@ def rpm_sweep(rpm, a=0.0, zeta_a=0.0, alpha_m=0.0, tuning_rpm=750.0, label_rpm=5
     return xr.Dataset(data, coords=coords)
 
 
-def _values(rotor) -> dict:
+def parameter_values(rotor) -> dict:
     """``{name: value}`` of a rotor's parameters; a dict without ``parameters`` already is that."""
     if isinstance(rotor, dict) and "parameters" not in rotor:
         return rotor
@@ -161,7 +161,7 @@ def baseline_sensitivity(rpm, factors, label_rpm=500.0, rotor="afdd") -> xr.Data
     factors = np.asarray(factors, dtype=float)
     out = {k: np.full((len(names), factors.size), np.nan) for k in ("onset", "depth", "where")}
     log = logging.getLogger("rotorabs.job")
-    values = _values(rotor)
+    values = parameter_values(rotor)
     for i, name in enumerate(names):
         for j, f in enumerate(factors):  # a few small sweeps, each batched over rpm
             log.info("sensitivity %d/%d: %s x %g", i * factors.size + j + 1, len(names) * factors.size, name, f)

@@ -97,7 +97,7 @@ SPANWISE = ("drag_shear", "vertical_shear", "radial_shear")
 
 # --------------------------------------------------------------------------- rotor set-up
 
-class _Setup:
+class RotorSetup:
     """One rotor: blade data, aerodynamics, vehicle, unit scales and the baseline lag frequency.
 
     ``reference`` None: the rotor's own aerodynamics (Table C-2 layout); else the rotor's Lock
@@ -146,11 +146,13 @@ class _Setup:
                                 static_offset=STATIC_OFFSET if alpha_m else 0.0)
 
 
-def _bo105_vehicle(setup, flat_plate):
+def bo105_vehicle(setup, flat_plate):
+    """The BO-105-type vehicle of ``setup``'s rotor (:meth:`rotorabs.models.blade.trim.Vehicle.from_rotor`) with
+    the equivalent flat-plate area ``flat_plate`` (f_e / A, nondimensional)."""
     return trim.Vehicle.from_rotor(setup.rotor, flat_plate=flat_plate)
 
 
-def _hart1_vehicle(setup, flat_plate, weight_n, reference):
+def hart1_vehicle(setup, flat_plate, weight_n, reference):
     """Notional HART I fuselage: the fractions of radius and disk area of the ``reference`` rotor's
     vehicle (BO-105, thesis 5.8)."""
     bo = trim.Vehicle.from_rotor(rotors.load(reference), flat_plate=flat_plate)
@@ -203,8 +205,8 @@ def bo105_baseline_trim(mu=0.35, n_elements=6, n_modes=8, n_harmonics=5, flat_pl
     the residuals over ``equation``, ``iterations``, and the flight state (``mu_inf``,
     ``induced_inflow``) that :func:`bo105_absorber_sweep` reads.
     """
-    setup = _Setup(rotor, n_elements, n_modes)
-    setup.vehicle = _bo105_vehicle(setup, flat_plate)
+    setup = RotorSetup(rotor, n_elements, n_modes)
+    setup.vehicle = bo105_vehicle(setup, flat_plate)
     t = trim.trim(setup.baseline, setup.vehicle, mu, n_harmonics=n_harmonics)
     names = list(trim.UNKNOWNS)
     cfg = {"mu": mu, "n_elements": n_elements, "n_modes": n_modes, "n_harmonics": n_harmonics,
@@ -221,8 +223,8 @@ def hart1_baseline_trim(mu=0.35, n_elements=20, n_modes=8, n_harmonics=5, flat_p
     weight ``weight_n`` (N, :data:`HART1_WEIGHT_N`), airfoil of Table C-2 (``reference_rotor``),
     root cut-out ``r_a / R`` of Table C-4. Same layout as :func:`bo105_baseline_trim`, ``T_tr`` in lbf.
     """
-    setup = _Setup(rotor, n_elements, n_modes, reference=reference_rotor)
-    setup.vehicle = _hart1_vehicle(setup, flat_plate, weight_n, reference_rotor)
+    setup = RotorSetup(rotor, n_elements, n_modes, reference=reference_rotor)
+    setup.vehicle = hart1_vehicle(setup, flat_plate, weight_n, reference_rotor)
     t = trim.trim(setup.baseline, setup.vehicle, mu, n_harmonics=n_harmonics)
     names = list(trim.UNKNOWNS[:5]) + ["T_tr"]
     cfg = {"mu": mu, "n_elements": n_elements, "n_modes": n_modes, "n_harmonics": n_harmonics,
@@ -247,15 +249,17 @@ def trim_values(trim_ds):
     return rows
 
 
-def _state(trim_ds):
-    """Controls and flight condition of a trim dataset."""
+def trim_state(trim_ds):
+    """Controls (rad), shaft tilt ``alpha_s`` (rad), advance ratio ``mu_inf`` and induced inflow (both
+    nondimensional, by tip speed) of a trim dataset (:func:`bo105_baseline_trim`)."""
     deg = {str(q): float(v) for q, v in zip(trim_ds["quantity"].values, trim_ds["computed"].values)}
     controls = aero.Controls(*np.radians([deg["theta_75"], deg["theta_1c"], deg["theta_1s"]]))
     return controls, np.radians(deg["alpha_s"]), float(trim_ds["mu_inf"]), float(trim_ds["induced_inflow"])
 
 
-def _case(setup, rot, controls, flight, n_harmonics, psi, r):
-    """Response, root and spanwise loads, hub loads of one blade system at fixed controls."""
+def response_case(setup, rot, controls, flight, n_harmonics, psi, r):
+    """Response, root and spanwise loads, hub loads of one blade system ``rot`` of ``setup`` at fixed controls
+    (:func:`trim_state`), azimuths ``psi`` (rad) and stations ``r`` (r/R); loads in the rotor's units."""
     res = rot.respond(controls, flight, n_harmonics)
     bl = loads.force_summation(rot.system, rot.aero, rot.section, res, controls, flight, psi, r=r,
                                static_offset=rot.static_offset)
@@ -285,7 +289,7 @@ def _sweep(setup, trim_ds, a, zeta_a, alpha_m, n_harmonics, n_psi, n_r, title):
            "alpha_m": list(np.atleast_1d(alpha_m)), "n_elements": setup.n_elements, "n_modes": setup.n_modes,
            "n_harmonics": n_harmonics, "n_psi": n_psi, "n_r": n_r,
            "trim": [value for _, value, _, _ in trim_values(trim_ds)]}
-    controls, alpha_s, mu_inf, induced = _state(trim_ds)
+    controls, alpha_s, mu_inf, induced = trim_state(trim_ds)
     flight = setup.baseline.flight(mu_inf, alpha_s, induced)
     nb = setup.params.n_blades
     if n_psi % nb:
@@ -298,7 +302,7 @@ def _sweep(setup, trim_ds, a, zeta_a, alpha_m, n_harmonics, n_psi, n_r, title):
     n_cases = len(a_) * len(z_) * len(m_) + 1
     start = time.perf_counter()
     progress = Progress(n_cases, f"{setup.name} case")
-    base = _case(setup, setup.baseline, controls, flight, n_harmonics, psi, r)
+    base = response_case(setup, setup.baseline, controls, flight, n_harmonics, psi, r)
     progress.step("baseline blade")
     shape = (len(a_), len(z_), len(masses))
     store = {k: np.empty(shape + np.shape(v)) for k, v in base.items()}
@@ -310,7 +314,8 @@ def _sweep(setup, trim_ds, a, zeta_a, alpha_m, n_harmonics, n_psi, n_r, title):
                 if k:
                     with failures.case(f"{setup.name} absorber sweep", a=ai, zeta_a=zj, alpha_m=masses[k]):
                         system = setup.system(masses[k], ai, zj)
-                        store_k = _case(setup, setup.build(system, masses[k]), controls, flight, n_harmonics, psi, r)
+                        store_k = response_case(setup, setup.build(system, masses[k]), controls, flight,
+                                                n_harmonics, psi, r)
                     progress.step(f"a={ai:g} zeta_a={zj:g} alpha_m={masses[k]:g}")
                     ab = system.absorber
                     ratio[i, j, k] = float(absorber.static_stiffness(ab.station, ab.mass, STATIC_OFFSET)
@@ -377,7 +382,7 @@ def bo105_absorber_sweep(a=(0.3, 0.5, 0.7), zeta_a=(0.3, 0.5, 0.7), alpha_m=(0.0
     component)`` (steady and 4/rev amplitude); ``stiffness_ratio`` over ``(a, zeta_a, alpha_m)``.
     One harmonic balance per case (the strip aerodynamics is single-case), about 0.1 s each (27 cases + baseline: 3 s).
     """
-    return _sweep(_Setup(rotor, n_elements, n_modes), trim, a, zeta_a, alpha_m, n_harmonics, n_psi, n_r,
+    return _sweep(RotorSetup(rotor, n_elements, n_modes), trim, a, zeta_a, alpha_m, n_harmonics, n_psi, n_r,
                   "S5 BO-105-type absorber sweep: response, blade and hub loads (Figs 5-6...5-113)")
 
 
@@ -386,7 +391,7 @@ def hart1_absorber_sweep(a=0.5, zeta_a=0.3, alpha_m=(0.01, 0.03, 0.05), *, trim,
     """HART I absorber cases (``a = 0.5``, ``zeta_a = 0.3``) at the baseline trim of ``trim``
     (a :func:`hart1_baseline_trim` dataset); layout of :func:`bo105_absorber_sweep`; the airfoil
     of ``reference_rotor``."""
-    return _sweep(_Setup(rotor, n_elements, n_modes, reference=reference_rotor), trim, a, zeta_a, alpha_m,
+    return _sweep(RotorSetup(rotor, n_elements, n_modes, reference=reference_rotor), trim, a, zeta_a, alpha_m,
                   n_harmonics, n_psi, n_r,
                   "S5 HART I absorber sweep: response, blade and hub loads (Figs 5-114...5-125)")
 
@@ -426,7 +431,7 @@ def waterbed_frf(a=0.7, zeta_a=0.3, alpha_m=0.05, frequency_max=25.0, n_frequenc
     frequency)`` (units R per ``m0 Omega^2 R^2``, nondimensional), the ``natural_frequency`` and
     ``damping_ratio`` of the lag/flap/absorber modes over ``(alpha_m, mode)``.
     """
-    setup = _Setup(rotor, n_elements, 8)
+    setup = RotorSetup(rotor, n_elements, 8)
     systems = [setup.system(0.0), setup.system(alpha_m, a, zeta_a)]
     freqs = [np.linspace(0.0, frequency_max, n_frequency), np.linspace(0.0, fine_max, n_fine)]
     mode_names = ["lag1", "flap1", "lag2", "flap2", "absorber"]
@@ -534,7 +539,7 @@ def _fmt(case):
     return ", ".join(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}" for k, v in case.items())
 
 
-def _quantities(bo, hart=None):
+def thesis_percentages(bo, hart=None):
     """Every percentage of Sections 5.8.1-5.8.2 recomputed: list of dicts."""
     out = []
 
@@ -632,7 +637,7 @@ def percentages_frame(bo105_sweep, hart1_sweep=None):
     """The percentages of thesis Sections 5.8.1.2-5.8.2.2 recomputed in one table: statement,
     thesis value (as stated in the text), computed value, difference, the case where the extreme
     occurs, the claim id."""
-    rows = _quantities(bo105_sweep, hart1_sweep)
+    rows = thesis_percentages(bo105_sweep, hart1_sweep)
     frame = pd.DataFrame(rows)
     frame["computed"] = frame["computed"].round(2)
     frame["difference"] = (frame["computed"] - frame["thesis"]).round(2)
@@ -689,7 +694,7 @@ def claim_rows(bo105_trim, bo105_sweep, hart1_trim, hart1_sweep, thesis_claims) 
             if row["status"] == "differs":
                 row["note"] += "; " + _REASONS[why]
             rows.append(row)
-    quantities = _quantities(bo105_sweep, hart1_sweep)
+    quantities = thesis_percentages(bo105_sweep, hart1_sweep)
     for qd in quantities:
         cid = qd["claim"]
         if not cid or cid not in ids or cid.startswith("S5.stiffness_ratio"):

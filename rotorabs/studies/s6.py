@@ -122,7 +122,7 @@ def fluid_elastic_best(ds: xr.Dataset, static_limit=STATIC_LIMIT, mu_t_max=MU_T_
 
 # --------------------------------------------------------------------------- piecewise nonlinear spring
 
-def _rotor_system(rotor, a, alpha_m, zeta_a, nu_zeta, alpha_f=1.0):
+def rotor_system(rotor, a, alpha_m, zeta_a, nu_zeta, alpha_f=1.0):
     """Dimensional 2-dof system (:func:`rotorabs.models.nonlinear_spring.two_dof`) of ``rotor`` and the rotor."""
     r = rotors.load(rotor)
     m, R, Omega = (float(r.value(k)) for k in ("mass_per_length", "radius", "rotor_speed"))
@@ -170,7 +170,7 @@ def nonlinear_spring(rotor="bo105", a=0.3, alpha_m=0.05, zeta_a=0.3, nu_zeta=0.7
     the equilibrium on the tuned branch, the same for every case);
     ``spring_force`` and ``centrifugal_force`` (lbf) over ``displacement`` (ft).
     """
-    system, r = _rotor_system(rotor, a, alpha_m, zeta_a, nu_zeta)
+    system, r = rotor_system(rotor, a, alpha_m, zeta_a, nu_zeta)
     R = system.R
     springs = {
         "piecewise": ns.PiecewiseSpring.thesis(system, x_static * R),
@@ -274,7 +274,7 @@ def euler_spring(rotor="bo105", a=0.3, alpha_m=0.05, zeta_a=0.3, nu_zeta=0.7, rp
     over ``curve_rpm_fraction, displacement``: ``spring_force`` and
     ``centrifugal_force`` (lbf, Fig. 6-7).
     """
-    system, r = _rotor_system(rotor, a, alpha_m, zeta_a, nu_zeta)
+    system, r = rotor_system(rotor, a, alpha_m, zeta_a, nu_zeta)
     R, Om0, m_a, a_d = system.R, system.Omega, system.m_a, system.a
     w_z = system.omega_zeta
     frac = np.linspace(0.3, 1.1, 161) if rpm_fraction is None else np.asarray(rpm_fraction, dtype=float)

@@ -46,7 +46,9 @@ THESIS_FREQUENCY_HZ = 6.6
 """The rotor frequency Section 7.2.3 quotes for the power (Table C-2's 40.12 rad/s is 6.39 Hz)."""
 
 
-def _rotor(rotor):
+def rotor_scales(rotor):
+    """The :class:`rotorabs.rotors.Rotor` of ``rotor`` and its scales ``(m, R, Omega)``: mass per length,
+    radius and rotor speed in the rotor file's units (slug/ft, ft, rad/s for the BO-105-type rotor)."""
     r = rotors.load(rotor)
     return r, tuple(float(r.value(k)) for k in ("mass_per_length", "radius", "rotor_speed"))
 
@@ -114,7 +116,7 @@ def energy(rotor="bo105", a=0.7, alpha_m=0.05, zeta_a=0.3, alpha_f=1.0, nu_zeta=
     simulated revolution: ``absorber`` (ft), ``absorber_velocity``, ``damper_force``
     (lbf), ``lag`` (deg).
     """
-    r, (m, R, Om) = _rotor(rotor)
+    r, (m, R, Om) = rotor_scales(rotor)
     X, c_a, E = closed_form(m, R, Om, a, zeta_a, alpha_m, alpha_f, nu_zeta, lag_amplitude_deg)
     system = ns.two_dof(m, R, Om, a, alpha_m, zeta_a, alpha_f=alpha_f, nu_zeta=nu_zeta)
     t, x, xdot, zeta, _, E_sim, E_in = simulate_cycle(system, lag_amplitude_deg, n_revolutions, n_per_rev)
@@ -164,7 +166,7 @@ def power_map(a, zeta_a, alpha_m, alpha_f, rotor="bo105", nu_zeta=0.7, lag_ampli
     Variables over ``a, zeta_a, alpha_m, alpha_f``: ``absorber_amplitude``
     (ft), ``energy_per_cycle`` (ft lbf), ``power`` (W at the rotor frequency).
     """
-    r, (m, R, Om) = _rotor(rotor)
+    r, (m, R, Om) = rotor_scales(rotor)
     g = parameter_grid(a=a, zeta_a=zeta_a, alpha_m=alpha_m, alpha_f=alpha_f, nu_zeta=nu_zeta)
     v = g.values
     X, _, E = closed_form(m, R, Om, v["a"], v["zeta_a"], v["alpha_m"], v["alpha_f"], v["nu_zeta"],

@@ -224,7 +224,7 @@ def section_loads(U, dU, s, theta, airfoil, factor):
     return L, np.stack([dLu, dLv, dLw], axis=-2)
 
 
-def _interpolation(system, x, element):
+def hermite_interpolation(system, x, element):
     """Hermite interpolation ``(len(x), n)`` of ``v, v', w, w'`` at stations ``x`` (lying in
     ``element``) on the constrained dofs of ``system`` (a BladeSystem; absorber column zero)."""
     b = system.beam
@@ -361,7 +361,7 @@ def strip(system, params, section=None, n_gauss=6):
     x = (lo[:, None] + span[:, None] * 0.5 * (gs + 1.0)).ravel()
     weight = (0.5 * span[:, None] * gw).ravel()
     element = np.repeat(np.arange(n_el), n_gauss)
-    N = _interpolation(system, x, element)
+    N = hermite_interpolation(system, x, element)
     twist = np.zeros_like(x)
     if section is not None:
         twist = np.interp(x, section.x, section.twist) - np.interp(0.75, section.x, section.twist)

@@ -77,7 +77,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotorabs.models.blade import beam
-from rotorabs.models.blade.aero import _interpolation, section_loads, velocities
+from rotorabs.models.blade.aero import hermite_interpolation, section_loads, velocities
 
 __all__ = ["BladeLoads", "ElementMatrices", "force_summation", "constraint_loads", "root_reaction",
            "element_matrices", "element_airloads", "full_airloads", "reaction_loads", "hub_loads",
@@ -145,7 +145,7 @@ def force_summation(system, aero, section, response, controls, flight, psi, r=No
     scale = mass_scale(system, section)
 
     def interp(xq, el):
-        N = _interpolation(system, xq.ravel(), el.ravel())
+        N = hermite_interpolation(system, xq.ravel(), el.ravel())
         return {k: v.reshape(xq.shape + (-1,)) for k, v in N.items()}
 
     def field(N, key, Q):

@@ -82,10 +82,26 @@ def test_root_splits_are_disjoint(name):
     spec = root.split(TABLE, name)
     check_disjoint(spec)
     assert spec.fitted_ids and spec.validation_ids and not spec.fitted_ids & spec.validation_ids
-    assert spec.fitted_ids | spec.validation_ids == set(TABLE["id"])
+    covered = set(TABLE["id"]) - ({c for c in TABLE["id"] if c.startswith("S2.")} - spec.fitted_ids
+                                   if name == "rigid_odd" else set())  # rigid_odd leaves the even rigid rows
+    assert spec.fitted_ids | spec.validation_ids == covered
     if name == "rigid":
         assert all(c.startswith("S2.") for c in spec.fitted_ids)
         assert all(c.startswith("S5.table5-3.elastic.") for c in spec.validation_ids)
+
+
+def test_root_on_the_reconciled_rows_gives_the_reconciled_lag_frequency():
+    """Fitted on the rigid rows that identify the reconciled nu_zeta (rotorabs.studies.identify_s2), r0 must
+    give the elastic blade that same first lag frequency: two fits through different models (the S2 rigid
+    blade at nu_zeta directly; the S5 elastic blade's nu_L1(r0) fed to it) of the same 14 numbers."""
+    from rotorabs.studies import identify_s2, s2
+
+    spec = root.split(TABLE, "rigid_odd")
+    assert spec.fitted_ids == identify_s2.split(s2.table_5_3_cases(CLAIMS)).fitted_ids
+    ds = root.study(CLAIMS, "rigid_odd", n_starts=2, profile_points=0)
+    nu = identify_s2.study(CLAIMS, n_starts=2, profile_points=0)
+    assert float(ds["lag_frequency_at_estimate"]) == pytest.approx(float(nu["estimate"][0]), abs=2e-5)
+    assert set(ds["claim"].values) == spec.fitted_ids | spec.validation_ids
 
 
 def test_all_s5_identifications_together_are_disjoint():

@@ -19,6 +19,10 @@ Stated before fitting:
     elastic number shapes ``r0``, so the whole elastic column tests the elastic model.
   - ``"alternate"``: elastic rows 1, 3, ..., 27 (printed order) identify ``r0`` directly through the
     elastic model; elastic rows 2, 4, ..., 26 and the 27 rigid values validate it.
+  - ``"rigid_odd"``: the split of the reconciled scenario's ``nu_zeta``
+    (:mod:`rotorabs.studies.identify_s2`): rigid rows 1, 3, ..., 27 identify ``r0`` through
+    ``nu_L1(r0)``, the 27 elastic values validate it; the even rigid rows, which validate that
+    ``nu_zeta``, are neither.
 
 * uncertainty: the printed precision (one decimal, percent of critical):
   ``sigma = 0.05 / sqrt(3)`` points (:func:`rotorabs.identify.rounding_sigma`), inflated by the
@@ -58,6 +62,8 @@ SPLITS = {
               "(S5.table5-3.elastic.*) validate it"),
     "alternate": ("elastic rows 1, 3, ..., 27 of Table 5-3 identify r0 through the elastic model; elastic "
                   "rows 2, 4, ..., 26 and the 27 rigid values validate it"),
+    "rigid_odd": ("rigid rows 1, 3, ..., 27 of Table 5-3 (the reconciled nu_zeta's identification rows) identify "
+                  "r0 through nu_L1(r0) in the rigid model; the 27 elastic values validate it"),
 }
 
 RESPONSE_CLAIMS = ("S5.stiffness_ratio.min", "S5.stiffness_ratio.max", "S5.absorber_amp.min", "S5.absorber_amp.max",
@@ -88,6 +94,8 @@ def split(table: pd.DataFrame, name: str = "rigid") -> Identification:
         fitted, validation = rigid, elastic
     elif name == "alternate":
         fitted, validation = elastic[0::2], elastic[1::2] + rigid
+    elif name == "rigid_odd":
+        fitted, validation = rigid[0::2], elastic
     else:
         raise ValueError(f"split must be one of {sorted(SPLITS)}, got {name!r}")
     return Identification(fitted={ROOT_OFFSET.name: tuple(fitted)}, validation={ROOT_OFFSET.name: tuple(validation)},
@@ -132,10 +140,10 @@ def study(thesis_claims, split_name: str = "rigid", bounds=(ROOT_OFFSET.lower, R
           n_starts: int = 4, profile_points: int = 21, rotor="bo105", n_elements: int = 6,
           static_offset: float = s5_modes.STATIC_OFFSET, collective_deg=None) -> xr.Dataset:
     """Identify ``r0`` (r/R, within ``bounds``, stated before fitting) on the ``split_name`` identification
-    claims (:data:`SPLITS`), then score all 54 Table 5-3 claims.
+    claims (:data:`SPLITS`), then score the split's Table 5-3 claims (all 54, or 41 for ``"rigid_odd"``).
 
     Returns the :meth:`rotorabs.identify.IdentificationResult.to_dataset` variables (targets: the
-    identification claims, lag damping ratios) plus, over ``claim`` (54 ids, rigid then elastic):
+    identification claims, lag damping ratios) plus, over ``claim`` (the scored ids, rigid then elastic):
     ``thesis_lag_damping_ratio``, ``predicted_lag_damping_ratio`` and its ``prediction_standard_error``,
     ``predicted_at_rotor_file`` (at the rotor file's ``structural_root``, today's model), ``difference``,
     ``tolerance``, ``column``, ``role`` and ``status``; scalars ``lag_frequency_at_estimate`` (/rev) and
@@ -145,6 +153,7 @@ def study(thesis_claims, split_name: str = "rigid", bounds=(ROOT_OFFSET.lower, R
     claims = load_thesis_claims(thesis_claims)
     table = cases(claims)
     spec = split(table, split_name)
+    table = table[table["id"].isin(spec.fitted_ids | spec.validation_ids)].reset_index(drop=True)  # scored claims
     printed = dict(zip(table["id"], table["printed"]))
     fitted = table[table["id"].isin(spec.fitted_ids)]
     targets = Targets.from_printed(fitted["id"], fitted["printed"], scale=0.01)

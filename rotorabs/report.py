@@ -353,15 +353,23 @@ def _where(where: str, anchors: dict) -> list[dict]:
     return [p for p in [*parts, {"text": where[last:], "href": None}] if p["text"]]
 
 
+def _relative(path, out_dir: Path) -> str:
+    """``path`` relative to the pages' directory ``out_dir``, with forward slashes (an HTML link)."""
+    return Path(os.path.relpath(Path(path).resolve(), out_dir.resolve())).as_posix()
+
+
 def _figure_view(fig: dict, titles: dict, out_dir: Path, claims: list[dict]) -> dict:
-    """What the chapter page shows of one figure: its image (relative path, size), the thesis caption (or its
-    spec's title, for a figure the thesis does not have), the case parameters of its family module's
+    """What the chapter page shows of one figure: its image (relative path, size) and, for each input scenario
+    that draws it too (``fig["scenarios"]``: name -> PNG), that scenario's image beside it; the thesis caption
+    (or its spec's title, for a figure the thesis does not have), the case parameters of its family module's
     ``FIGURES`` spec, the claims naming it and its datasets."""
     spec = getattr(importlib.import_module(fig["module"]), "FIGURES", {}).get(fig["number"], {})
     width, height = _png_size(fig["png"])
     caption = titles.get(fig["number"]) or " ".join(str(spec.get("title", "")).split())
+    scenario_views = [{"name": name, "src": _relative(png, out_dir), **dict(zip(("width", "height"), _png_size(png)))}
+                      for name, png in sorted(fig.get("scenarios", {}).items())]
     return {"number": fig["number"], "anchor": f"fig_{fig['number']}", "family": fig.get("family", ""),
-            "src": Path(os.path.relpath(Path(fig["png"]).resolve(), out_dir.resolve())).as_posix(),
+            "src": _relative(fig["png"], out_dir), "scenarios": scenario_views,
             "width": width, "height": height, "caption": caption, "thesis": fig["number"] in titles,
             "case": [(k, parameter_text(v)) for k, v in spec.items() if k not in _DRAWING_KEYS],
             "changed": changed_parameters(fig.get("context", {}), fig.get("default_context")),
@@ -486,8 +494,9 @@ def render(figures: list[dict], tables: list[dict], card: pd.DataFrame, captions
            problems: list[dict], version: str, out_dir, scenario_counts: pd.DataFrame | None = None) -> dict[str, str]:
     """The report pages, file name (:func:`rotorabs.report_pages.pages`) -> HTML.
 
-    ``figures``: dicts ``{number, module, png, dataset, context}`` (``family`` optional; ``context``: the
-    study parameters behind the figure; ``png`` referenced relative to ``out_dir``, the pages' directory);
+    ``figures``: dicts ``{number, module, png, dataset, context}`` (``family`` and ``scenarios``, input
+    scenario name -> its PNG of the figure, optional; ``context``: the study parameters behind the figure;
+    ``png`` referenced relative to ``out_dir``, the pages' directory);
     ``tables``: dicts ``{number, caption, csv, dataset}`` (``number`` a thesis table number or a name
     starting with its study, ``s3_...``).
     """

@@ -130,7 +130,8 @@ def test_reconciled_scenario_runs_beside_the_stated_one(checkout):
         "s2_nu_zeta_identification.nc", "s4_chordwise_identification.nc",
         *(Path(e["dataset"]).name for e in scenarios.explained(scenario_file))}
     assert not list((checkout / "results/reconciled").rglob("*identif*.nc"))
-    assert not {"s3", "se", "s6", "s7", "figures"} - set(overlay) & written  # unchanged studies: the stated run's
+    assert not {"s3", "se", "s6", "s7"} - set(overlay) & written  # unchanged studies: the stated run's
+    assert ("figures" in written) == bool(merged_test_config()["scenarios"]["reconciled"]["figure_families"])
     card = pd.read_csv(checkout / "results/tables/scorecard_scenarios.csv").set_index("id")
     assert set(card.index[card["reconciled_status"] == "fitted"]) == scenarios.claim_ids(
         scenarios.identified(scenario_file), "fitted")
@@ -146,6 +147,14 @@ def test_reconciled_scenario_runs_beside_the_stated_one(checkout):
             if card.loc[cid, "stated_status"] != "reproduced" and computed[cid] != "differs":
                 assert card.loc[cid, "reconciled_status"] == computed[cid]
     assert card.loc["S7.energy_per_cycle", "reconciled_status"] == "explained: thesis inconsistency"
+    # the figure families the scenario draws too are shown beside the stated ones in the report
+    cfg = merged_test_config()
+    for family in cfg["scenarios"]["reconciled"]["figure_families"]:
+        study = family.split("_")[0]
+        page = (checkout / f"results/report/chapter_{study.removeprefix('s')}.html").read_text()
+        for number in cfg[study]["figures"][family]:
+            assert (checkout / f"results/reconciled/figures/{family}/fig_{number}.png").is_file()
+            assert f'src="../reconciled/figures/{family}/fig_{number}.png"' in page
     every = counts.loc["all"]
     assert every["reproduced_or_explained"] == (every["reproduced_as_stated_or_on_validation"]
                                                 + every["reconciled_explained_thesis_inconsistency"])

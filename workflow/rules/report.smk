@@ -9,10 +9,15 @@ REPORT_DATASETS = {  # the datasets the report's inconsistency section reads its
 }
 SCORECARD_TABLES = [table("rotorabs.report.scorecard_frame", REPORT_TARGETS[1], thesis_claims="thesis_claims",
                           **{study: study for study in REPORT_CLAIMS})]
+# the figure families each scenario draws too (config scenarios.<name>.figure_families): the report shows
+# them beside the stated run's
+SCENARIO_FAMILIES = {name: config["scenarios"][name]["figure_families"] for name in SCENARIO_MODULES}
 REPORT_FIGURES = [
     {"number": n, "module": spec["module"], "png": figure_png(family, n), "family": family,
      "dataset": ", ".join(spec["inputs"].values()), "context": spec["context"],
-     "default_context": spec["default_context"]}
+     "default_context": spec["default_context"],
+     "scenarios": {name: scenario_path(figure_png(family, n), name)
+                   for name, families in SCENARIO_FAMILIES.items() if family in families}}
     for family, spec in FIGURE_FAMILIES.items() for n in spec["numbers"]
 ]
 # The report's pages: the index (report.html), one page per thesis chapter with figures or tables, the claims
@@ -45,6 +50,8 @@ rule report:
     """The reproduction report (HTML, figures embedded), from every figure family, table and claims table."""
     input:
         figures=[figure_dir(f) for f in FIGURE_FAMILIES],
+        scenario_figures=[scenario_path(figure_dir(f), name) for name, families in SCENARIO_FAMILIES.items()
+                          for f in families],
         tables=[t["csv"] for t in REPORT_TABLES],
         claims=list(REPORT_CLAIMS.values()),
         thesis_claims=THESIS_CLAIMS,

@@ -308,3 +308,34 @@ def test_findings(reference, fronts):
     # printed to four significant digits
     assert table.loc["beyond.design.gain", "value"] == pytest.approx(float(reference["min_damping_margin"]), rel=1e-3)
     assert table.loc["beyond.design.front_at_reference", "value"] <= 1e-6  # the sweep's coarse run is no better
+
+
+def test_static_offset_is_the_centrifugal_balance_of_the_tuned_spring():
+    """The vocabulary's static offset against the dimensional balance of the absorber mass at rest in the
+    rotating frame: k x = m_a Omega^2 (a R + x) with k = m_a (omega_a^2 + Omega^2) (thesis Eq. 2.16:
+    omega_a^2 = k/m_a - Omega^2), omega_a = alpha_f nu_zeta Omega; BO-105-type numbers."""
+    omega, radius, m_a, nu = 40.12, 16.2, 2.0, 0.7  # rad/s, ft, slug, /rev
+    population = {"a": np.array([0.3, 0.5, 0.9]), "zeta_a": np.full(3, 0.3), "alpha_m": np.full(3, 0.02),
+                  "alpha_f": np.array([0.8, 1.0, 1.5])}
+    k = m_a * ((population["alpha_f"] * nu * omega) ** 2 + omega**2)
+    x = m_a * omega**2 * population["a"] * radius / (k - m_a * omega**2)
+    np.testing.assert_allclose(bd.s2_quantities(nu_zeta=nu)["static_offset"](population), x / radius, rtol=1e-12)
+    least = bd.least_static_offset(nu)
+    assert least == pytest.approx(bd.BOUNDS["a"][0] / (bd.BOUNDS["alpha_f"][1] * nu) ** 2, rel=1e-12)
+    assert least > bd.DEVICE_STATIC_LIMIT  # a linear spring cannot meet Chapter 6's 0.017 R within the bounds
+
+
+def test_a_static_offset_limit_below_the_least_offset_is_infeasible_and_above_it_binds():
+    """Named problem with the Chapter 6 limit: no design meets 0.017 R with a linear spring; a limit above the
+    least offset is met with the offset on the limit (the damping wants a larger offset: a outboard, alpha_f
+    near 1)."""
+    def problem(limit):
+        return design.named_problem(bd.BOUNDS, bd.s2_quantities(), "min_damping_ratio",
+                                    constraints={"static_offset": {"upper": limit},
+                                                 "absorber_stroke_per_lag_degree": {"upper": bd.STROKE_LIMIT}})
+
+    assert not design.solve(problem(bd.DEVICE_STATIC_LIMIT), seed=0, restarts=1).feasible
+    limit = 1.5 * bd.least_static_offset()
+    solution = design.solve(problem(limit), seed=0, restarts=1)
+    offset = bd.s2_quantities()["static_offset"]({k: np.atleast_1d(v) for k, v in solution.x.items()})[0]
+    assert solution.feasible and offset == pytest.approx(limit, rel=1e-4)

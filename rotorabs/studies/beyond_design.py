@@ -14,7 +14,11 @@ Performance of a design:
 * ``absorber_stroke_per_lag_degree``: the 1/rev absorber amplitude per degree of lag
   amplitude under a harmonic lag moment, in units of ``R`` per degree
   (:func:`rotorabs.studies.two_dof.stroke_per_lag` gives it in %R/deg: divided by 100 here),
-  bounded above.
+  bounded above;
+* ``static_offset``: the absorber's static offset under the centrifugal load with the tuned
+  linear spring, ``x_s / R = a / (alpha_f nu_zeta)^2``
+  (:func:`rotorabs.models.rigid_blade_radial.static_offset`), the quantity Chapter 6's devices
+  limit (0.017 R for the piecewise spring); a constraint of a named problem.
 
 :func:`reference_design` solves the reference problem (stroke at most 0.02 R/deg) and puts
 the best thesis design under the same limit beside it; :func:`pareto_fronts` maps the
@@ -39,9 +43,9 @@ from rotorabs.studies import s2
 from rotorabs.studies.grid import PARAMETER_ATTRS, labelled_coordinate, scalar_coordinates
 from rotorabs.studies.two_dof import MODES, stroke_per_lag
 
-__all__ = ["VARIABLES", "BOUNDS", "STROKE_LIMIT", "REFERENCE_LABEL", "THESIS_LABEL", "min_damping_ratio",
-           "stroke_r_per_degree", "performance", "s2_quantities", "s2_problem", "thesis_designs", "reference_design",
-           "pareto_fronts", "findings"]
+__all__ = ["VARIABLES", "BOUNDS", "STROKE_LIMIT", "REFERENCE_LABEL", "THESIS_LABEL", "DEVICE_STATIC_LIMIT",
+           "min_damping_ratio", "stroke_r_per_degree", "performance", "s2_quantities", "s2_problem",
+           "least_static_offset", "thesis_designs", "reference_design", "pareto_fronts", "findings"]
 
 VARIABLES = ("a", "zeta_a", "alpha_m", "alpha_f")
 """The S2 design variables, in the model's argument order."""
@@ -59,6 +63,10 @@ THESIS_ALPHA_F = 1.0
 MIN_DAMPING_ATTRS = ("1", "smaller modal damping ratio of the two modes (lag, absorber)")
 STROKE_ATTRS = ("1", "1/rev absorber stroke amplitude per degree of lag amplitude, in units of rotor radius R")
 STROKE_LIMIT_ATTRS = (STROKE_ATTRS[0], "upper limit of the " + STROKE_ATTRS[1])
+STATIC_OFFSET_ATTRS = ("1", "static absorber offset under the centrifugal load with the tuned linear spring, "
+                            "in units of rotor radius R")
+DEVICE_STATIC_LIMIT = 0.017
+"""Static offset / R the Chapter 6 piecewise spring is designed for (thesis Section 6.2.1)."""
 
 
 def min_damping_ratio(M, C, K):
@@ -84,17 +92,23 @@ def performance(a, zeta_a, alpha_m, alpha_f, nu_zeta=0.7, zeta_L=0.0):
 
 
 def s2_quantities(fixed=None, nu_zeta=0.7, zeta_L=0.0) -> dict:
-    """The S2 vocabulary of :func:`rotorabs.design.named_problem`: ``min_damping_ratio`` and
-    ``absorber_stroke_per_lag_degree`` (R/deg) as batched functions of a population of the free
-    variables, ``fixed`` (a mapping) holding the others of :data:`VARIABLES` at values."""
+    """The S2 vocabulary of :func:`rotorabs.design.named_problem`: ``min_damping_ratio``,
+    ``absorber_stroke_per_lag_degree`` (R/deg) and ``static_offset`` (R, tuned linear spring) as batched
+    functions of a population of the free variables, ``fixed`` (a mapping) holding the others of
+    :data:`VARIABLES` at values."""
     fixed = dict(fixed or {})
 
     def matrices(population):
         full = {**fixed, **population}
         return model.matrices(*(full[v] for v in VARIABLES), nu_zeta, zeta_L)
 
+    def static_offset(population):
+        full = {**fixed, **population}
+        return model.static_offset(full["a"], full["alpha_f"], nu_zeta)
+
     return {"min_damping_ratio": lambda population: min_damping_ratio(*matrices(population)),
-            "absorber_stroke_per_lag_degree": lambda population: stroke_r_per_degree(*matrices(population))}
+            "absorber_stroke_per_lag_degree": lambda population: stroke_r_per_degree(*matrices(population)),
+            "static_offset": static_offset}
 
 
 def s2_problem(bounds=None, fixed=None, stroke_limit=STROKE_LIMIT, nu_zeta=0.7, zeta_L=0.0) -> design.Problem:
@@ -110,6 +124,13 @@ def s2_problem(bounds=None, fixed=None, stroke_limit=STROKE_LIMIT, nu_zeta=0.7, 
         raise ValueError(f"bounds and fixed must name each of {VARIABLES} once")
     return design.named_problem(bounds, s2_quantities(fixed, nu_zeta, zeta_L), "min_damping_ratio",
                                 constraints={"absorber_stroke_per_lag_degree": {"upper": stroke_limit}})
+
+
+def least_static_offset(nu_zeta=0.7, bounds=None) -> float:
+    """The smallest static offset / R of a tuned linear spring within ``bounds`` (default :data:`BOUNDS`):
+    ``a / (alpha_f nu_zeta)^2`` at the smallest ``a`` and the largest ``alpha_f``."""
+    bounds = dict(BOUNDS if bounds is None else bounds)
+    return float(model.static_offset(bounds["a"][0], bounds["alpha_f"][1], nu_zeta))
 
 
 def thesis_designs(thesis_claims, nu_zeta=0.7, zeta_L=0.0) -> pd.DataFrame:
@@ -169,6 +190,8 @@ def reference_design(thesis_claims, *, stroke_limit=STROKE_LIMIT, nu_zeta=0.7, z
         "damping_ratio": variable(damping, ("design", "mode"), "1", "modal damping ratio"),
         "min_damping_ratio": variable(minimum, ("design",), *MIN_DAMPING_ATTRS),
         "absorber_stroke_per_lag_degree": variable(stroke, ("design",), *STROKE_ATTRS),
+        "static_offset": variable(model.static_offset(designs["a"].to_numpy(), designs["alpha_f"].to_numpy(), nu_zeta),
+                                  ("design",), *STATIC_OFFSET_ATTRS),
         "case_id": variable(np.array(["", best["id"]], dtype=str), ("design",), "1",
                             "thesis claim id of the design (empty for the optimised one)"),
         "optimiser_min_damping_ratio": variable(solution.objective, (), "1",
@@ -301,6 +324,12 @@ def findings(reference: xr.Dataset, fronts: xr.Dataset, rtol: float = 1e-6) -> p
         ("beyond.design.constraint_active", "the stroke limit is active at the optimum",
          "yes" if stroke >= limit * (1 - rtol) else "no", "",
          f"stroke / limit = {stroke / limit:.9f}; bounds reached: {', '.join(at_bound) or 'none'}"),
+        ("beyond.design.static_offset", "static offset of the optimum with a tuned linear spring",
+         float(opt["static_offset"]), "R",
+         f"a / (alpha_f nu_zeta)^2; the best thesis design {float(best['static_offset']):.3f} R; Chapter 6's "
+         f"piecewise spring is designed for {DEVICE_STATIC_LIMIT:g} R, which no design within the bounds reaches "
+         f"with a linear spring (least {least_static_offset(float(reference['nu_zeta'])):.3f} R at a = "
+         f"{BOUNDS['a'][0]:g}, alpha_f = {BOUNDS['alpha_f'][1]:g})"),
         ("beyond.design.thesis_best", "best thesis design within the stroke limit, smaller-mode damping ratio",
          float(best["min_damping_ratio"]), "1",
          f"{str(best['case_id'].values)}; stroke {float(best['absorber_stroke_per_lag_degree']):.5f} R/deg"),

@@ -490,6 +490,26 @@ def _anchors(figures: list[dict], tables: list[dict]) -> dict:
             for kind, items in (("fig", figures), ("table", tables)) for item in items}
 
 
+def _scenario_counts_view(counts: pd.DataFrame) -> dict:
+    """The index's table of :func:`scenario_counts_frame`: column groups (``As stated``, each scenario, the
+    totals) with the statuses under them, and the rows."""
+    groups, columns = [], []
+    for name in counts.columns[1:]:
+        if name.startswith("stated_"):
+            label, status = "As stated", name.removeprefix("stated_")
+        elif name.startswith("reproduced_") or name == "total":  # both scenarios together
+            label, status = "Claims", name
+        else:
+            scenario, _, status = name.partition("_")
+            label = f"{scenario.capitalize()} scenario"
+        if not groups or groups[-1][0] != label:
+            groups.append([label, 0])
+        groups[-1][1] += 1
+        columns.append(status.replace("_", " "))
+    return {"groups": groups, "columns": [header(counts.columns[0]), *columns],
+            "rows": [[_cell(v) for v in row] for row in counts.itertuples(index=False)]}
+
+
 def render(figures: list[dict], tables: list[dict], card: pd.DataFrame, captions: pd.DataFrame,
            problems: list[dict], version: str, out_dir, scenario_counts: pd.DataFrame | None = None) -> dict[str, str]:
     """The report pages, file name (:func:`rotorabs.report_pages.pages`) -> HTML.
@@ -512,9 +532,7 @@ def render(figures: list[dict], tables: list[dict], card: pd.DataFrame, captions
     html = {report_pages.INDEX: env.get_template("index.html").render(
         **common, current=report_pages.INDEX, bars=study_bars(card, pages),
         chapters=chapters, problems=problems, statuses=STATUSES,
-        scenario_counts=None if scenario_counts is None else {
-            "columns": [header(c) for c in scenario_counts.columns],
-            "rows": [[_cell(v) for v in row] for row in scenario_counts.itertuples(index=False)]})}
+        scenario_counts=None if scenario_counts is None else _scenario_counts_view(scenario_counts))}
     for ch in chapters:
         html[ch["page"]] = env.get_template("chapter.html").render(**common, current=ch["page"], ch=ch,
                                                                     statuses=STATUSES)

@@ -151,3 +151,14 @@ def test_explained_claims_take_the_status_their_dataset_computes(tmp_path):
     with pytest.raises(KeyError, match="B.3"):
         report.scenario_scorecard_frame(thesis, scenario, B=run, reconciled_B=run,
                                         evidence_0=evidence(["B.1", "B.2"], ["differs", "differs"]))
+
+
+def test_index_groups_the_counts_by_scenario():
+    """The index table heads the counts with their scenario: As stated, each scenario, then the totals of both."""
+    counts = pd.DataFrame([{"study": "A", "stated_reproduced": 1, "stated_differs": 2, "reconciled_fitted": 1,
+                            "reconciled_explained_thesis_inconsistency": 1, "reproduced_or_explained": 2, "total": 3}])
+    view = report._scenario_counts_view(counts)
+    assert view["groups"] == [["As stated", 2], ["Reconciled scenario", 2], ["Claims", 2]]
+    assert view["columns"] == ["study", "reproduced", "differs", "fitted", "explained thesis inconsistency",
+                               "reproduced or explained", "total"]
+    assert sum(n for _, n in view["groups"]) == len(view["rows"][0]) - 1

@@ -251,6 +251,20 @@ beyond:
       refine: 1
       passes: 0
       polish: false     # SLSQP on the min over RPM and modes cost 4x the evolutions for < 3e-5 (relative)
+    elastic:            # S5 elastic BO-105-type blade: results/beyond/elastic_design.nc (rotorabs.studies.beyond_elastic_design)
+      bounds: {a: [0.2, 0.9], zeta_a: [0.05, 1.0], alpha_m: [0.005, 0.05], alpha_f: [0.5, 1.5]}
+      objective: {name: elastic_lag_damping_ratio, sense: maximise}   # names: elastic_lag_damping_ratio, elastic_min_damping_ratio
+      constraints: {}       # name -> {lower, upper}: elastic_lag_damping_ratio, elastic_min_damping_ratio, stiffness_ratio, alpha_m
+      alpha_m_limits: [0.01, 0.03, 0.05]   # the front (epsilon constraints); the Table 5-3 masses
+      n_elements: 6         # as Table 5-3 (thesis Section 5.8.1)
+      static_offset: 0.025  # static absorber offset / R (thesis Section 5.5.1)
+      seed: 0
+      restarts: 0           # no exploring evolution: the Table 5-3 cases and the tighter limits' optima start the
+      tol: 1.0e-3           # refining runs; within 0.2 % of a 3.5 x costlier run (docs/models/elastic_design.md)
+      popsize: 3
+      refine: 1
+      passes: 0
+      polish: false
   failures:         # the AFDD rotor of Chapter 3 with one failed absorber (thesis 7.2.5 item 3); docs/models/failed_absorbers.md
     stability:      # each failure state over the RPM sweep, for absorber cases of Table 3-5
       rpm: {start: 200.0, stop: 1000.0, num: 41}   # 20 RPM steps
@@ -311,6 +325,7 @@ beyond:
     beyond_hammond: ["beyond-hammond-stability"]
     beyond_design: ["beyond-design-front"]
     beyond_ground_resonance_design: ["beyond-ground-resonance-front"]
+    beyond_elastic_design: ["beyond-elastic-design"]
     beyond_failures: ["beyond-failures-stability", "beyond-failures-spread"]
     beyond_articulated: ["beyond-articulated-absorbers"]
     beyond_harvesting: ["beyond-harvesting-load", "beyond-harvesting-flight"]

@@ -604,7 +604,7 @@ properties:
       design:
         type: object
         additionalProperties: false
-        required: [reference, fronts, ground_resonance]
+        required: [reference, fronts, ground_resonance, elastic]
         properties:
           reference:
             type: object
@@ -628,6 +628,48 @@ properties:
               zeta_L: {$ref: "#/$defs/damping"}
               seed: {type: integer, minimum: 0}
               restarts: {type: integer, minimum: 1, maximum: 100}
+              passes: {type: integer, minimum: 0, maximum: 10}
+              polish: {type: boolean}
+          elastic:   # rotorabs.studies.beyond_elastic_design (names: its OBJECTIVES, CONSTRAINTS)
+            type: object
+            additionalProperties: false
+            required: [bounds, objective, constraints, alpha_m_limits, n_elements, static_offset, seed, restarts, tol,
+                       popsize, refine, passes, polish]
+            properties:
+              bounds:
+                type: object
+                additionalProperties: false
+                required: [a, zeta_a, alpha_m, alpha_f]
+                properties:
+                  a: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/position"}}
+                  zeta_a: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/damping"}}
+                  alpha_m: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/positive_fraction"}}
+                  alpha_f: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/positive"}}
+              objective:
+                type: object
+                additionalProperties: false
+                required: [name, sense]
+                properties:
+                  name: {enum: [elastic_lag_damping_ratio, elastic_min_damping_ratio]}
+                  sense: {enum: [maximise, minimise]}
+              constraints:
+                type: object
+                propertyNames: {enum: [elastic_lag_damping_ratio, elastic_min_damping_ratio, stiffness_ratio, alpha_m]}
+                additionalProperties:
+                  type: object
+                  additionalProperties: false
+                  minProperties: 1
+                  properties:
+                    lower: {type: number}
+                    upper: {type: number}
+              alpha_m_limits: {type: array, minItems: 1, items: {$ref: "#/$defs/positive_fraction"}}
+              n_elements: {type: integer, minimum: 2, maximum: 40}
+              static_offset: {type: number, minimum: 0, maximum: 0.5}
+              seed: {type: integer, minimum: 0}
+              restarts: {type: integer, minimum: 0, maximum: 100}
+              tol: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+              popsize: {type: integer, minimum: 2, maximum: 100}
+              refine: {type: integer, minimum: 0, maximum: 20}
               passes: {type: integer, minimum: 0, maximum: 10}
               polish: {type: boolean}
           ground_resonance:   # rotorabs.studies.beyond_ground_resonance_design (names: its OBJECTIVES, CONSTRAINTS)
@@ -789,6 +831,10 @@ properties:
             allOf:
               - $ref: "#/$defs/figure_list"
               - items: {enum: [beyond-ground-resonance-front]}
+          beyond_elastic_design:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [beyond-elastic-design]}
           beyond_failures:
             allOf:
               - $ref: "#/$defs/figure_list"

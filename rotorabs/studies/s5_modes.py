@@ -33,6 +33,8 @@ from rotorabs.studies.two_dof import labelled_modes
 
 __all__ = [
     "STATIC_OFFSET",
+    "blade_data",
+    "baseline_modes",
     "bo105_first_lag_frequency",
     "table_5_5",
     "lag_damping",
@@ -60,13 +62,28 @@ REFERENCES = ("Bir, Chopra et al., UMARC Theory Manual, UM-AERO 92-02, Universit
               "Maryland, 1992 (elastic flap-lag beam)")
 
 
-def _blade(rotor, collective_deg):
+def blade_data(rotor, collective_deg=None):
+    """The nondimensional blade of ``rotor`` and its collective: ``(data, collective)``.
+
+    ``data`` is :func:`rotorabs.rotors.blade_section`'s :class:`rotorabs.rotors.BladeData` (stations
+    r/R, mass per length by ``m0``, stiffness by ``m0 Omega^2 R^4``, precone and twist in rad, the
+    scales ``radius``, ``hz_per_rev``); ``collective`` in rad: ``collective_deg`` (degrees) converted,
+    or for ``None`` the rotor's ``collective_eigen`` (``data.collective``). ``rotor`` as in the module
+    docstring.
+    """
     data = rotors.blade_section(rotors.load(rotor))
     coll = data.collective if collective_deg is None else np.radians(collective_deg)
     return data, coll
 
 
-def _baseline(section, collective, precone, n_elements, directions=beam.DIRECTIONS):
+def baseline_modes(section, collective, precone, n_elements, directions=beam.DIRECTIONS):
+    """The baseline blade (no absorber, full mass) and its modes: ``(system, modes)``.
+
+    ``section`` a :class:`rotorabs.models.blade.beam.Section` (nondimensional, see :func:`blade_data`),
+    ``collective`` and ``precone`` in rad, ``n_elements`` equal beam elements from the section's first
+    station to the tip; ``modes`` (:func:`rotorabs.models.blade.modes.analyse`) has frequencies in /rev
+    and damping ratios as fractions of critical.
+    """
     system = beam.assemble(section, beam.mesh(n_elements, root=section.x[0]),
                            directions=directions, collective=collective, precone=precone)
     bare = absorber.attach(system, None)
@@ -75,8 +92,8 @@ def _baseline(section, collective, precone, n_elements, directions=beam.DIRECTIO
 
 def bo105_first_lag_frequency(n_elements=6, collective_deg=None, rotor="bo105"):
     """First rotating lag frequency (/rev) of the BO-105-type baseline blade (Tables C-2, C-3)."""
-    data, coll = _blade(rotor, collective_deg)
-    _, md = _baseline(data.section, coll, data.precone, n_elements)
+    data, coll = blade_data(rotor, collective_deg)
+    _, md = baseline_modes(data.section, coll, data.precone, n_elements)
     return float(md.take("lag")[0][..., 0])
 
 
@@ -93,8 +110,8 @@ def table_5_5(n_elements=20, collective_deg=None, rotor="hart1"):
     to the tip, in kg (slug for a rotor file in feet), to set against the rotor file's ``blade_mass``.
     """
     rotor = rotors.load(rotor)
-    data, coll = _blade(rotor, collective_deg)
-    _, md = _baseline(data.section, coll, data.precone, n_elements)
+    data, coll = blade_data(rotor, collective_deg)
+    _, md = baseline_modes(data.section, coll, data.precone, n_elements)
     lag = md.take("lag", 3)[0]
     flap = md.take("flap", 3)[0]
     names = ["lag1", "flap1", "flap2", "lag2", "flap3", "lag3"]
@@ -124,8 +141,8 @@ def lag_damping(rotor, a, zeta_a, alpha_m, alpha_f=1.0, n_elements=6,
     length unit).
     """
     rotor = rotors.load(rotor)
-    data, coll = _blade(rotor, collective_deg)
-    _, base = _baseline(data.section, coll, data.precone, n_elements)
+    data, coll = blade_data(rotor, collective_deg)
+    _, base = baseline_modes(data.section, coll, data.precone, n_elements)
     nu = base.take("lag")[0][..., 0]
     a_, z_, m_ = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (a, zeta_a, alpha_m))
     A, Z, Mr = np.meshgrid(a_, z_, m_, indexing="ij")
@@ -190,10 +207,10 @@ def table_e_1(n_elements=20, rotor="hart1"):
     The in-plane beam of thesis Appendix E (Eq. E.20): lag dofs only, stiffness EI_lag
     (no pitch or pretwist), same mass, tension and softening as the coupled blade.
     """
-    data, _ = _blade(rotor, 0.0)
+    data, _ = blade_data(rotor, 0.0)
     section = beam.Section(data.section.x, data.section.mass, data.section.ei_flap,
                            data.section.ei_lag, np.zeros_like(data.section.twist))
-    _, md = _baseline(section, 0.0, 0.0, n_elements, directions=("lag",))
+    _, md = baseline_modes(section, 0.0, 0.0, n_elements, directions=("lag",))
     f = md.take("lag", 3)[0]
     ds = xr.Dataset(
         {"frequency_per_rev": variable(f, ("mode",), "1", "lag frequency per rotor revolution (/rev)"),
@@ -215,8 +232,8 @@ def fig_5_5(n_points=101, n_elements=20, uniform_rotor="bo105", hart1_rotor="har
     x = np.linspace(0.0, 1.0, n_points)
     shapes = []
     for rotor in (uniform_rotor, hart1_rotor):
-        data, coll = _blade(rotor, None)
-        bare, md = _baseline(data.section, coll, data.precone, n_elements)
+        data, coll = blade_data(rotor, None)
+        bare, md = baseline_modes(data.section, coll, data.precone, n_elements)
         v = modes.shape(bare, md.take("lag")[2], x)[:, 0]
         v = v / v[-1]
         shapes.append(v.real)
@@ -259,7 +276,7 @@ def root_offset_for_lag_frequency(nu_target, rotor="bo105", n_elements=6, collec
     ``r0`` and extends to the tip, the rotation axis at 0. Solved by Brent's method on
     ``bracket`` (r/R).
     """
-    data, coll = _blade(rotor, collective_deg)
+    data, coll = blade_data(rotor, collective_deg)
     section = _scaled_lag(data.section, ei_lag_scale)
 
     def f(r0):
@@ -305,7 +322,7 @@ def root_offset_sensitivity(root_offsets, a=(0.3, 0.5, 0.7), zeta_a=(0.3, 0.5, 0
     the tuning frequency from that of the mode shape).
     """
     rotor = rotors.load(rotor)
-    data, coll = _blade(rotor, collective_deg)
+    data, coll = blade_data(rotor, collective_deg)
     data = rotors.BladeData(_scaled_lag(data.section, ei_lag_scale), data.m0, data.omega,
                             data.radius, data.collective, data.precone)
     r0 = np.atleast_1d(np.asarray(root_offsets, dtype=float))

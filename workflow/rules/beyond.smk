@@ -5,6 +5,7 @@ BEYOND_DATA = {"hammond": "results/beyond/hammond_stability.nc",
                "design": "results/beyond/absorber_design.nc",
                "design_fronts": "results/beyond/absorber_design_fronts.nc",
                "ground_resonance_design": "results/beyond/ground_resonance_design.nc",
+               "elastic_design": "results/beyond/elastic_design.nc",
                "failures": "results/beyond/failed_absorber_stability.nc",
                "spread": "results/beyond/absorber_spread.nc",
                "articulated_map": "results/beyond/articulated_absorber_map.nc",
@@ -17,6 +18,7 @@ BEYOND_FIGURE_DATA = {
     "beyond_hammond": {"hammond": BEYOND_DATA["hammond"]},
     "beyond_design": {"design": BEYOND_DATA["design"], "fronts": BEYOND_DATA["design_fronts"]},
     "beyond_ground_resonance_design": {"ground_resonance": BEYOND_DATA["ground_resonance_design"]},
+    "beyond_elastic_design": {"elastic_design": BEYOND_DATA["elastic_design"]},
     "beyond_failures": {"failures": BEYOND_DATA["failures"], "spread": BEYOND_DATA["spread"]},
     "beyond_articulated": {"map": BEYOND_DATA["articulated_map"],
                            "minimum_mass": BEYOND_DATA["articulated_minimum_mass"]},
@@ -41,6 +43,10 @@ BEYOND_TABLES = [
                  "best Table 3-5 case of no more mass",
                  BEYOND_DATA["ground_resonance_design"], "rotorabs.studies.beyond_ground_resonance_design.findings",
                  ds="ground_resonance_design"),
+    report_table("beyond-elastic-design-findings", "beyond_elastic_design_findings",
+                 "Beyond the thesis: the absorber that maximises the lag damping of the elastic BO-105-type blade (S5, "
+                 "6 elements) under absorber mass limits, against the best Table 5-3 elastic case of no more mass",
+                 BEYOND_DATA["elastic_design"], "rotorabs.studies.beyond_elastic_design.findings", ds="elastic_design"),
     report_table("beyond-failures-findings", "beyond_failures_findings",
                  "Beyond the thesis: the AFDD rotor with one failed absorber (which failures bring ground resonance "
                  "back, by how much, where; the 1/rev imbalance) and with a manufacturing spread of the absorbers",
@@ -68,7 +74,7 @@ BEYOND_TABLES = [
                  flight="harvesting_flight", s7_energy="s7_energy"),
 ]
 BEYOND_SOLVER = solver("rotorabs.studies.beyond_hammond", "rotorabs.studies.beyond_design",
-                       "rotorabs.studies.beyond_ground_resonance_design",
+                       "rotorabs.studies.beyond_ground_resonance_design", "rotorabs.studies.beyond_elastic_design",
                        "rotorabs.studies.beyond_failures",
                        "rotorabs.studies.beyond_articulated", "rotorabs.studies.beyond_vibration",
                        "rotorabs.studies.beyond_spinup",
@@ -157,6 +163,30 @@ rule beyond_ground_resonance_design:
         "results/logs/beyond_ground_resonance_design.log",
     benchmark:
         "results/benchmarks/beyond_ground_resonance_design.tsv"
+    priority: BEFORE_FIGURES
+    conda:
+        ENV
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule beyond_elastic_design:
+    """The absorber with the largest lag damping of the elastic S5 blade per absorber-mass limit, Table 5-3 placed."""
+    input:
+        rotor=ROTORS["bo105"],
+    output:
+        BEYOND_DATA["elastic_design"],
+    params:
+        function="rotorabs.studies.beyond_elastic_design.elastic_design",
+        kwargs=plain({**BEYOND["design"]["elastic"],
+                      "thesis_cases": {k: S5["table_5_3_elastic"][k] for k in ("a", "zeta_a", "alpha_m")}}),
+        title="Beyond the thesis: absorber design maximising the lag damping of the elastic blade under absorber "
+              "mass limits (S5 finite-element blade, BO-105-type rotor)",
+        solver=solver("rotorabs.studies.beyond_elastic_design"),
+    log:
+        "results/logs/beyond_elastic_design.log",
+    benchmark:
+        "results/benchmarks/beyond_elastic_design.tsv"
     priority: BEFORE_FIGURES
     conda:
         ENV
@@ -349,6 +379,7 @@ rule beyond_tables:
         design=BEYOND_DATA["design"],
         design_fronts=BEYOND_DATA["design_fronts"],
         ground_resonance_design=BEYOND_DATA["ground_resonance_design"],
+        elastic_design=BEYOND_DATA["elastic_design"],
         failures=BEYOND_DATA["failures"],
         spread=BEYOND_DATA["spread"],
         articulated_map=BEYOND_DATA["articulated_map"],

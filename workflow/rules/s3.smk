@@ -18,8 +18,7 @@ S3_TABLES = [
 
 
 rule s3_alpha_f_counterexample:
-    """Eq. 3.84 solved for both alpha_f statements of Section 3.5 at once: the blade it needs (S* < 1) does not
-    exist (claims S3.alpha_f.*; rotorabs.studies.identify_s3)."""
+    """Both Section 3.5 alpha_f statements by Eq. 3.84 at once: the blade they need (S* < 1) does not exist."""
     input:
         rotor=ROTORS["afdd"],
         thesis_claims=THESIS_CLAIMS,
@@ -128,4 +127,4 @@ rule s3_tables:
         "../scripts/write_tables.py"
 
 
-S3_TARGETS = [*S3_DATA.values(), *table_files(S3_TABLES), *study_figure_dirs("s3")]
+S3_TARGETS = [*S3_DATA.values(), *table_files(S3_TABLES), *study_figure_dirs("s3"), S3_ALPHA_F_COUNTEREXAMPLE]

@@ -54,8 +54,7 @@ rule s6_nonlinear_spring:
 
 
 rule s6_kink_counterexample:
-    """Piecewise-spring lag damping and static offset vs the kink position: no kink gives the thesis' 12 % and its
-    0.017 R static offset together (claim S6.nonlinear_spring.lag_damping; rotorabs.studies.identify_s6_s7)."""
+    """Piecewise-spring lag damping and static offset vs the kink: none gives the thesis' 12 % at 0.017 R."""
     input:
         rotor=ROTORS["bo105"],
         thesis_claims=THESIS_CLAIMS,
@@ -121,4 +120,4 @@ rule s6_tables:
         "../scripts/write_tables.py"
 
 
-S6_TARGETS = [*S6_DATA.values(), *table_files(S6_TABLES), *study_figure_dirs("s6")]
+S6_TARGETS = [*S6_DATA.values(), *table_files(S6_TABLES), *study_figure_dirs("s6"), S6_KINK_COUNTEREXAMPLE]

@@ -32,8 +32,7 @@ rule s7_energy:
 
 
 rule s7_damper_counterexample:
-    """Eq. 7.1 under the damper-constant definitions: the thesis' 120 ft-lb only where two are mixed (claims
-    S7.energy_per_cycle, S7.power; rotorabs.studies.identify_s6_s7)."""
+    """Eq. 7.1 under the damper-constant definitions: the thesis' 120 ft-lb only where two are mixed."""
     input:
         rotor=ROTORS["bo105"],
         thesis_claims=THESIS_CLAIMS,
@@ -98,4 +97,4 @@ rule s7_tables:
         "../scripts/write_tables.py"
 
 
-S7_TARGETS = [*S7_DATA.values(), *table_files(S7_TABLES), *study_figure_dirs("s7")]
+S7_TARGETS = [*S7_DATA.values(), *table_files(S7_TABLES), *study_figure_dirs("s7"), S7_DAMPER_COUNTEREXAMPLE]

@@ -29,8 +29,7 @@ SCENARIO_TABLES = [
 if "reconciled" in SCENARIOS:
 
     rule scenario_scorecard:
-        """Every thesis claim's status as stated and in the reconciled scenario, the counts per study, and the S6/S7
-        counter-examples."""
+        """Every thesis claim's status as stated and reconciled, the counts per study, the S6/S7 counter-examples."""
         input:
             **REPORT_CLAIMS,
             **{f"reconciled_{study}": path for study, path in scenario_claims("reconciled").items()},

@@ -240,3 +240,16 @@ def test_s7_energy_by_hand_for_both_damper_constants():
     assert list(ds["status"].values) == [identify_s6_s7.EXPLAINED, identify_s6_s7.DEPENDENT]
     frame = identify_s6_s7.validation_frame(damper=ds)
     assert list(frame["claim"]) == ["S7.energy_per_cycle", "S7.power"]
+
+
+def test_constant_spring_counterexample_explains_the_statement_the_balance_misses():
+    """The balance x = a R / nu^2 (by hand, R = 16.2 ft) gives Section 6.2.1's 9.9 ft; Section 5.8.1.2's 5 ft of
+    the same quantity is then a thesis inconsistency; with a consistent pair neither is explained."""
+    ds = identify_s6_s7.constant_spring_counterexample(CLAIMS)
+    check_conventions(ds)
+    assert float(ds["model_value"][0]) == pytest.approx(0.3 * 16.2 / 0.7**2, rel=1e-12)
+    assert list(ds["status"].values) == ["explained: thesis inconsistency", "reproduced"]
+    assert float(ds["lag_frequency_for_statement"][0]) == pytest.approx(np.sqrt(0.3 * 16.2 / 5.0), rel=1e-12)
+    consistent = CLAIMS.copy()
+    consistent.loc[consistent["id"] == identify_s6_s7.CONSTANT_SPRING_CLAIMS[0], "thesis_value"] = "9.9"
+    assert set(identify_s6_s7.constant_spring_counterexample(consistent)["status"].values) == {"reproduced"}

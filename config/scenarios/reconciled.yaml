@@ -78,6 +78,13 @@ explained:
       Eqs. 6.4/6.5 as printed put the static equilibrium on the kink (1.9 % lag damping); the thesis'
       12 % is the tuned-branch value, which needs a static offset of about 0.047 R, not the 0.017 R of
       Section 6.2.1: no kink position gives both
+  - claims: [S5.constant_spring_static.a=0.3]
+    shown_by: rule s6_constant_spring_counterexample
+    dataset: results/identification/s6_constant_spring_counterexample.nc
+    note: >-
+      Section 5.8.1.2 gives the constant tuned spring's static deflection at a = 0.3 as about 5 ft, Section
+      6.2.1 as 9.9 ft; the static balance a R / nu_zeta^2 gives 9.9 ft, and 5 ft would need the spring tuned
+      near 1/rev (nu = 0.99), not to the lag frequency
   - claims: [S7.energy_per_cycle, S7.power]
     shown_by: rule s7_damper_counterexample
     dataset: results/identification/s7_damper_constant_counterexample.nc

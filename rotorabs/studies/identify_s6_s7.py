@@ -27,10 +27,11 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from rotorabs import scenarios
+from rotorabs import rotors, scenarios
 from rotorabs.claims import default_tolerance, load_thesis_claims
 from rotorabs.datasets import variable
 from rotorabs.models import nonlinear_spring as ns
+from rotorabs.models import rigid_blade_radial
 from rotorabs.studies import s6, s7
 
 EXPLAINED = scenarios.THESIS_INCONSISTENCY
@@ -133,6 +134,46 @@ def eigen_damping(system: ns.TwoDof) -> np.ndarray:
 
 
 # --------------------------------------------------------------------------- S7
+
+CONSTANT_SPRING_CLAIMS = ("S5.constant_spring_static.a=0.3", "S6.constant_spring.static")
+"""Two thesis statements of one quantity: the constant tuned spring's static deflection at a = 0.3 (Section
+5.8.1.2: about 5 ft; Section 6.2.1: 9.9 ft)."""
+
+
+def constant_spring_counterexample(thesis_claims, rotor="bo105", a=0.3, nu_zeta=0.7) -> xr.Dataset:
+    """The constant tuned spring's static deflection against the thesis' two statements of it.
+
+    The static balance ``(k_a - m_a Omega^2) x = m_a a R Omega^2`` with the spring tuned to ``alpha_f = 1``
+    gives ``x = a R / nu_zeta^2`` (:func:`rotorabs.models.rigid_blade_radial.static_offset`, ft with the
+    rotor's radius in ft). Over ``claim`` (:data:`CONSTANT_SPRING_CLAIMS`): ``thesis_value``,
+    ``model_value``, ``tolerance`` (ft) and ``status``: ``reproduced`` within tolerance, ``explained: thesis
+    inconsistency`` for a statement the balance misses while it reproduces the other statement of the same
+    quantity, else ``differs``. ``lag_frequency_for_statement`` (/rev): the ``nu_zeta`` that would give
+    each statement (``sqrt(a R / x)``).
+    """
+    printed = load_thesis_claims(thesis_claims).set_index("id")["thesis_value"]
+    thesis = np.array([float(printed[c]) for c in CONSTANT_SPRING_CLAIMS])
+    radius = float(rotors.load(rotor).value("radius", "ft"))
+    model = float(rigid_blade_radial.static_offset(a, 1.0, nu_zeta)) * radius
+    tol = np.array([default_tolerance(str(printed[c])) for c in CONSTANT_SPRING_CLAIMS])
+    within = np.abs(model - thesis) <= tol + 1e-12
+    status = np.where(within, "reproduced", np.where(within[::-1], EXPLAINED, "differs"))
+    C = ("claim",)
+    ds = xr.Dataset(
+        {"thesis_value": variable(thesis, C, "ft", "static deflection of the constant tuned spring, thesis"),
+         "model_value": variable(np.full(2, model), C, "ft", "static balance a R / nu_zeta^2 of the tuned spring"),
+         "tolerance": variable(tol, C, "ft", "claims tolerance"),
+         "status": variable(status, C, "1", "reproduced, explained: thesis inconsistency, or differs"),
+         "lag_frequency_for_statement": variable(np.sqrt(a * radius / thesis), C, "1",
+                                                 "nu_zeta (/rev) that would give the statement")},
+        coords={"claim": variable(np.array(CONSTANT_SPRING_CLAIMS), C, "1", "thesis claim id"),
+                "a": variable(float(a), (), "1", "absorber station / R"),
+                "nu_zeta": variable(float(nu_zeta), (), "1", "rotating lag frequency (/rev) the spring is tuned to"),
+                "radius": variable(radius, (), "ft", "rotor radius R")},
+    )
+    ds.attrs["rotor"] = rotors.load(rotor).name
+    return ds
+
 
 VARIANTS = ("absorber_frequency", "rotor_frequency_consistent", "rotor_frequency_mixed")
 

@@ -5,6 +5,7 @@ S6_SOLVER = solver("rotorabs.studies.s6")
 S6_DATA = {k: f"results/s6/s6_{k}.nc" for k in ("fluid_elastic", "nonlinear_spring", "euler_spring")}
 S6_FIGURE_DATA = {f"s6_{k}": {k: path} for k, path in S6_DATA.items()}  # family s6_<dataset> draws <dataset>
 S6_KINK_COUNTEREXAMPLE = f"{IDENTIFICATION_DIR}/s6_kink_counterexample.nc"
+S6_CONSTANT_SPRING_COUNTEREXAMPLE = f"{IDENTIFICATION_DIR}/s6_constant_spring_counterexample.nc"
 figure_families("s6", S6_FIGURE_DATA.get, lambda c: c["s6"])
 REPORT_CLAIMS["S6"] = "results/tables/claims_s6.csv"
 S6_TABLES = [table("rotorabs.studies.s6.claims", REPORT_CLAIMS["S6"], kwargs=S6["fluid_elastic_limits"],
@@ -76,6 +77,29 @@ rule s6_kink_counterexample:
         "../scripts/compute_dataset.py"
 
 
+rule s6_constant_spring_counterexample:
+    """The constant tuned spring's static deflection by the static balance against the thesis' 5 ft and 9.9 ft."""
+    input:
+        rotor=ROTORS["bo105"],
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        S6_CONSTANT_SPRING_COUNTEREXAMPLE,
+    params:
+        function="rotorabs.studies.identify_s6_s7.constant_spring_counterexample",
+        kwargs=plain({k: S6["nonlinear_spring"][k] for k in ("a", "nu_zeta")}),
+        title="S6 constant tuned spring: static deflection against the thesis' two statements (counter-example)",
+        solver=solver("rotorabs.studies.identify_s6_s7"),
+    log:
+        "results/logs/s6_constant_spring_counterexample.log",
+    benchmark:
+        "results/benchmarks/s6_constant_spring_counterexample.tsv"
+    priority: BEFORE_FIGURES
+    conda:
+        ENV
+    script:
+        "../scripts/compute_dataset.py"
+
+
 rule s6_euler_spring:
     """Euler (post-buckled) spring: force-displacement over RPM and spin-up (thesis Fig 6-7)."""
     input:
@@ -120,4 +144,5 @@ rule s6_tables:
         "../scripts/write_tables.py"
 
 
-S6_TARGETS = [*S6_DATA.values(), *table_files(S6_TABLES), *study_figure_dirs("s6"), S6_KINK_COUNTEREXAMPLE]
+S6_TARGETS = [*S6_DATA.values(), *table_files(S6_TABLES), *study_figure_dirs("s6"), S6_KINK_COUNTEREXAMPLE,
+              S6_CONSTANT_SPRING_COUNTEREXAMPLE]

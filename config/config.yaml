@@ -129,6 +129,10 @@ s5:
   response:                      # part 2: trim, responses, loads (Sections 5.6-5.9, Appendix D)
     bo105_trim: {mu: 0.35, n_elements: 6, n_modes: 8, n_harmonics: 5, flat_plate: 0.011}  # f/A: assumption (docs)
     hart1_trim: {mu: 0.35, n_elements: 20, n_modes: 8, n_harmonics: 5, flat_plate: 0.011, weight_n: 3300.0}
+    trim_identification:        # f_e/A identified on alpha_s of Table 5-2, validated on the other angles (issue #13)
+      n_grid: 6                 # trims across the f_e/A bounds 0.005-0.025, joined by cubic splines
+      n_starts: 4
+      profile_points: 21
     bo105_sweep:
       a: [0.3, 0.5, 0.7]
       zeta_a: [0.3, 0.5, 0.7]

@@ -59,6 +59,7 @@ s5:
   response:
     bo105_trim: {n_elements: 4, n_modes: 6, n_harmonics: 3}
     hart1_trim: {n_elements: 8, n_modes: 6, n_harmonics: 3}
+    trim_identification: {n_grid: 4, n_starts: 1, profile_points: 0}
     bo105_sweep:              # the percentages need an inboard case and a = 0.7, zeta_a = 0.3, alpha_m = 0.05
       a: [0.3, 0.7]
       zeta_a: [0.3]

@@ -1,6 +1,7 @@
 """Input scenarios (rotorabs.scenarios): the reconciled scenario file against a fresh identification,
 refusals of bad scenario files, and the scorecard columns on constructed claims tables."""
 
+from decimal import Decimal
 from pathlib import Path
 
 import numpy as np
@@ -11,7 +12,7 @@ import yaml
 
 from rotorabs import config as config_files
 from rotorabs import report, scenarios
-from rotorabs.studies import identify_s2, identify_s4
+from rotorabs.studies import identify_s2, identify_s4, identify_s5_trim
 
 REPO = Path(__file__).resolve().parents[1]
 RECONCILED = "config/scenarios/reconciled.yaml"
@@ -39,6 +40,14 @@ def identification_now(key, config):
         ds = identify_s2.study(claims, bounds=tuple(config["s2"]["nu_zeta_identification"]["bounds"]))
         roles = dict(zip(ds["claim"].values.astype(str), ds["role"].values.astype(str)))
         estimate, error = float(ds["estimate"][0]), float(ds["standard_error"][0])
+    elif key == "s5.response.bo105_trim.flat_plate":
+        response = config["s5"]["response"]
+        trim = {k: response["bo105_trim"][k] for k in ("mu", "n_elements", "n_modes", "n_harmonics")}
+        ds = identify_s5_trim.bo105_study(claims, **trim, **response["trim_identification"])
+        estimate, error = float(ds["estimate"][0]), float(ds["standard_error"][0])
+        name = identify_s5_trim.FLAT_PLATE.name  # the split of f_e/A alone (the tail-rotor factor is not carried)
+        return (estimate, error, set(identify_s5_trim.BO105_FITTED[name]),
+                set(identify_s5_trim.BO105_VALIDATION[name]))
     else:
         assert key == "s4.e", key
         kwargs = {k: v for k, v in config["s4"]["identification"].items() if k != "candidates"}
@@ -54,9 +63,11 @@ def test_each_identified_input_is_what_its_identification_finds_now(entry):
     """The scenario file's value, uncertainty and claim split are those the identification job computes
     from the thesis claims (the file cannot drift from the method), to the digits written."""
     estimate, error, fitted, validation = identification_now(entry["key"], default_config())
-    digits = 0.5 * 10.0 ** -len(repr(entry["value"]).split(".")[1])
-    assert abs(entry["value"] - estimate) <= digits
-    assert abs(entry["uncertainty"] - error) <= 0.5 * 10.0 ** -len(repr(entry["uncertainty"]).split(".")[1])
+    def half_digit(x):  # half a unit of the last digit written (0.70724 -> 5e-6, 8e-05 -> 5e-6)
+        return 0.5 * 10.0 ** Decimal(repr(x)).as_tuple().exponent
+
+    assert abs(entry["value"] - estimate) <= half_digit(entry["value"])
+    assert abs(entry["uncertainty"] - error) <= half_digit(entry["uncertainty"])
     assert set(entry["fitted"]) == fitted and set(entry["validation"]) == validation
 
 

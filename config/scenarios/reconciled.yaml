@@ -59,6 +59,23 @@ identified:
     validation:
       - S4.chordwise_max.a=0.3
       - S4.chordwise_max.a=0.7
+  - key: s5.response.bo105_trim.flat_plate
+    value: 0.01295
+    uncertainty: 0.00008
+    unit: "1"
+    identified_by: rule s5_identify_trim, results/identification/s5_trim_identification.nc (f_e/A)
+    note: >-
+      the BO-105-type fuselage equivalent flat-plate area / disk area (the thesis gives no drag; 0.011 after
+      Prouty as stated), identified on the shaft tilt alpha_s of Table 5-2 and tested on the other trim
+      angles; the tail-rotor thrust factor fitted on theta_tr sits on its bound (not identifiable) and is
+      not carried
+    fitted:
+      - S5.table5-2.alpha_s
+    validation:
+      - S5.table5-2.theta_75
+      - S5.table5-2.theta_1c
+      - S5.table5-2.theta_1s
+      - S5.table5-2.phi_s
 
 # Claims no input reconciles: each dataset computes, per claim, whether a named thesis inconsistency
 # explains it (status "explained: thesis inconsistency", from its numbers) or the claim only follows from
@@ -96,6 +113,10 @@ explained:
 overlay:
   s4:
     e: 0.00445
+  s5:
+    response:
+      bo105_trim:
+        flat_plate: 0.01295
   s2:
     table_5_3:
       nu_zeta: 0.70724

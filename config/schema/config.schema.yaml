@@ -415,10 +415,18 @@ properties:
       response:
         type: object
         additionalProperties: false
-        required: [bo105_trim, hart1_trim, bo105_sweep, hart1_sweep, waterbed]
+        required: [bo105_trim, hart1_trim, trim_identification, bo105_sweep, hart1_sweep, waterbed]
         properties:
           bo105_trim: {$ref: "#/$defs/trim"}
           hart1_trim: {$ref: "#/$defs/trim"}
+          trim_identification:   # rotorabs.studies.identify_s5_trim.bo105_study
+            type: object
+            additionalProperties: false
+            required: [n_grid, n_starts, profile_points]
+            properties:
+              n_grid: {type: integer, minimum: 4, maximum: 50}
+              n_starts: {type: integer, minimum: 1, maximum: 50}
+              profile_points: {type: integer, minimum: 0, maximum: 201}
           bo105_sweep: {$ref: "#/$defs/absorber_sweep"}
           hart1_sweep: {$ref: "#/$defs/absorber_sweep"}
           waterbed:   # elastic blade FRF with and without the absorber (Appendix D)

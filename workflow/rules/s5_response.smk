@@ -10,6 +10,7 @@ S5R_DATA = {
     "waterbed": "results/sd/sd_waterbed.nc",
 }
 S5R_SWEEPS = {k: S5R_DATA[k] for k in ("bo105_sweep", "hart1_sweep")}
+S5_TRIM_IDENTIFICATION = f"{IDENTIFICATION_DIR}/s5_trim_identification.nc"
 
 
 S5_FIGURE_DATA = {"s5_modes": {"fig_5_5": S5_DATA["fig_5-5"]}, "sd_frf": {"waterbed": S5R_DATA["waterbed"]}}
@@ -29,6 +30,31 @@ S5_TABLES += [
           bo105_sweep="bo105_sweep", hart1_trim="hart1_trim", hart1_sweep="hart1_sweep",
           thesis_claims="thesis_claims"),
 ]
+
+
+rule s5_identify_trim:
+    """The BO-105-type fuselage drag f_e/A identified on alpha_s of Table 5-2, validated on the other trim angles."""
+    input:
+        rotor=ROTORS["bo105"],
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        S5_TRIM_IDENTIFICATION,
+    params:
+        function="rotorabs.studies.identify_s5_trim.bo105_study",
+        kwargs=plain({**{k: S5R["bo105_trim"][k] for k in ("mu", "n_elements", "n_modes", "n_harmonics")},
+                      **S5R["trim_identification"]}),
+        title="S5 Table 5-2: fuselage drag f_e/A identified on alpha_s, validated on theta_75, theta_1c, theta_1s, "
+              "phi_s; the tail-rotor thrust factor on theta_tr",
+        solver=solver("rotorabs.studies.identify_s5_trim"),
+    log:
+        "results/logs/s5_identify_trim.log",
+    benchmark:
+        "results/benchmarks/s5_identify_trim.tsv"
+    priority: BEFORE_FIGURES
+    conda:
+        ENV
+    script:
+        "../scripts/compute_dataset.py"
 
 
 rule s5_bo105_trim:
@@ -171,4 +197,4 @@ rule s5_tables:
         "../scripts/write_tables.py"
 
 
-S5_TARGETS += [*S5R_DATA.values(), *table_files(S5_TABLES), *study_figure_dirs("s5")]
+S5_TARGETS += [*S5R_DATA.values(), *table_files(S5_TABLES), *study_figure_dirs("s5"), S5_TRIM_IDENTIFICATION]

@@ -126,9 +126,11 @@ def test_reconciled_scenario_runs_beside_the_stated_one(checkout):
     written = {p.name for p in (checkout / "results/reconciled").iterdir()}
     assert {"s2", "tables", "logs", "benchmarks"} <= written
     # the identification jobs ran once, for every scenario: their datasets are not under results/reconciled/
+    cited = {m for e in scenarios.identified(scenario_file)
+             for m in re.findall(r"results/identification/([\w.-]+\.nc)", e["identified_by"])}
     assert {p.name for p in (checkout / "results/identification").iterdir()} == {
-        "s2_nu_zeta_identification.nc", "s4_chordwise_identification.nc",
-        *(Path(e["dataset"]).name for e in scenarios.explained(scenario_file))}
+        *cited, *(Path(e["dataset"]).name for e in scenarios.explained(scenario_file))}
+    assert len(cited) == len(scenarios.identified(scenario_file))  # every identified input cites its dataset
     assert not list((checkout / "results/reconciled").rglob("*identif*.nc"))
     assert not {"s3", "se", "s6", "s7"} - set(overlay) & written  # unchanged studies: the stated run's
     assert ("figures" in written) == bool(merged_test_config()["scenarios"]["reconciled"]["figure_families"])

@@ -241,6 +241,18 @@ beyond:
       restarts: 1
       passes: 0       # no re-refining passes, no SLSQP polish: together 60 % of the job, they moved the
       polish: false   # fronts by < 4e-5 (relative), the spread between seeds (docs/models/absorber_design.md)
+    named:          # design problems posed by name on the S2 vocabulary: results/beyond/absorber_design_problems.nc
+      problems:     # label -> objective {name, sense}, constraints {name: {lower, upper}}, optional bounds {variable: [lo, hi]}
+        s2_max_damping_mass2:     # the reference problem with an absorber mass budget of 2 % of the blade
+          objective: {name: min_damping_ratio, sense: maximise}
+          constraints: {absorber_stroke_per_lag_degree: {upper: 0.02}, alpha_m: {upper: 0.02}}
+        s2_min_stroke_damping10:  # the least 1/rev stroke that still gives 10 % damping in both modes
+          objective: {name: absorber_stroke_per_lag_degree, sense: minimise}
+          constraints: {min_damping_ratio: {lower: 0.10}}
+      nu_zeta: 0.7
+      zeta_L: 0.0
+      seed: 0
+      restarts: 1
     ground_resonance:   # S3 model: results/beyond/ground_resonance_design.nc (rotorabs.studies.beyond_ground_resonance_design)
       rpm: {start: 620.0, stop: 870.0, num: 21}   # the margin's speeds: S3's coalescence window, every 12.5 RPM
       design_rpm: 720.0     # RPM of min_damping_ratio (AFDD nominal speed); the tuning is s3.tuning_rpm

@@ -339,3 +339,37 @@ def test_a_static_offset_limit_below_the_least_offset_is_infeasible_and_above_it
     solution = design.solve(problem(limit), seed=0, restarts=1)
     offset = bd.s2_quantities()["static_offset"]({k: np.atleast_1d(v) for k, v in solution.x.items()})[0]
     assert solution.feasible and offset == pytest.approx(limit, rel=1e-4)
+
+
+@pytest.fixture(scope="module")
+def named():
+    problems = {"least_offset": {"objective": {"name": "static_offset", "sense": "minimise"}, "constraints": {}},
+                "budget": {"objective": {"name": "min_damping_ratio", "sense": "maximise"},
+                           "constraints": {"absorber_stroke_per_lag_degree": {"upper": bd.STROKE_LIMIT},
+                                           "alpha_m": {"upper": 0.02}}}}
+    return bd.named_designs(CLAIMS, problems, seed=0, restarts=1)
+
+
+def test_named_problem_by_config_finds_the_analytic_least_static_offset(named):
+    """Minimising the static offset alone has a closed-form answer: a at its lower bound, alpha_f at its upper."""
+    least = named.sel(problem="least_offset")
+    assert float(least["objective_value"]) == pytest.approx(bd.least_static_offset(), rel=1e-6)
+    assert float(least["a"]) == pytest.approx(bd.BOUNDS["a"][0], rel=1e-6)
+    assert float(least["alpha_f"]) == pytest.approx(bd.BOUNDS["alpha_f"][1], rel=1e-6)
+
+
+def test_named_designs_meet_their_limits_and_beat_the_thesis_designs_that_do(named):
+    """The budget problem: verified by the plain S2 analysis, within its limits, and the best thesis design
+    meeting the same limits, found here by filtering the thesis designs, is no better."""
+    check_conventions(named)
+    p = named.sel(problem="budget")
+    assert int(p["feasible"]) == 1 and float(p["alpha_m"]) <= 0.02 * (1 + 1e-9)
+    assert float(p["absorber_stroke_per_lag_degree"]) <= bd.STROKE_LIMIT * (1 + 1e-6)
+    assert float(p["optimiser_objective"]) == pytest.approx(float(p["objective_value"]), rel=1e-8)
+    thesis = bd.thesis_designs(CLAIMS)
+    ok = thesis[(thesis["alpha_m"] <= 0.02) & (thesis["absorber_stroke_per_lag_degree"] <= bd.STROKE_LIMIT)]
+    assert float(p["thesis_best_objective"]) == pytest.approx(ok["min_damping_ratio"].max(), rel=1e-12)
+    assert float(p["gain"]) == pytest.approx(float(p["objective_value"]) - ok["min_damping_ratio"].max(), rel=1e-9)
+    assert float(p["gain"]) > 0
+    table = bd.named_design_findings(named)
+    assert table["id"].is_unique and "alpha_m in [-inf, 0.02]" in table.iloc[3]["statement"]

@@ -52,6 +52,10 @@ MUTATIONS = [
     ({"s5": {"response": {"bo105_trim": {"n_elemnts": 6}}}}, ["s5.response.bo105_trim", "'n_elemnts'"]),
     ({"s2": {"grid": {"alpha_f": {"start": 0.5, "stop": 1.5, "num": 41, "spacng": "log"}}}}, ["'spacng'"]),
     ({"limts": {"memory_share": 0.5}}, ["'limts' was unexpected"]),
+    ({"beyond": {"design": {"named": {"problems": {"p": {"objective": {"name": "stroke", "sense": "minimise"},
+                                                          "constraints": {}}}}}}}, ["objective.name", "'stroke'"]),
+    ({"beyond": {"design": {"elastic": {"constraints": {"lag_damping": {"lower": 0.1}}}}}},
+     ["beyond.design.elastic.constraints", "'lag_damping'"]),
     # 5. cross-field checks and upper bounds
     ({"s6": {"fluid_elastic": {"G": {"start": 1.0, "stop": -5.0}}}}, ["s6.fluid_elastic.G", "start < stop"]),
     ({"s3": {"rpm": {"start": 1000.0, "stop": 200.0}}}, ["s3.rpm", "start < stop"]),

@@ -612,7 +612,7 @@ properties:
       design:
         type: object
         additionalProperties: false
-        required: [reference, fronts, ground_resonance, elastic]
+        required: [reference, fronts, named, ground_resonance, elastic]
         properties:
           reference:
             type: object
@@ -638,6 +638,50 @@ properties:
               restarts: {type: integer, minimum: 1, maximum: 100}
               passes: {type: integer, minimum: 0, maximum: 10}
               polish: {type: boolean}
+          named:   # rotorabs.studies.beyond_design.named_designs (names: the S2 vocabulary, s2_quantities)
+            type: object
+            additionalProperties: false
+            required: [problems, nu_zeta, zeta_L, seed, restarts]
+            properties:
+              problems:
+                type: object
+                minProperties: 1
+                propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
+                additionalProperties:
+                  type: object
+                  additionalProperties: false
+                  required: [objective, constraints]
+                  properties:
+                    objective:
+                      type: object
+                      additionalProperties: false
+                      required: [name, sense]
+                      properties:
+                        name: {enum: [min_damping_ratio, absorber_stroke_per_lag_degree, static_offset]}
+                        sense: {enum: [maximise, minimise]}
+                    constraints:
+                      type: object
+                      propertyNames: {enum: [min_damping_ratio, absorber_stroke_per_lag_degree, static_offset, a,
+                                             zeta_a, alpha_m, alpha_f]}
+                      additionalProperties:
+                        type: object
+                        additionalProperties: false
+                        minProperties: 1
+                        properties:
+                          lower: {type: number}
+                          upper: {type: number}
+                    bounds:
+                      type: object
+                      additionalProperties: false
+                      properties:
+                        a: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/position"}}
+                        zeta_a: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/damping"}}
+                        alpha_m: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/positive_fraction"}}
+                        alpha_f: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/positive"}}
+              nu_zeta: {$ref: "#/$defs/positive"}
+              zeta_L: {$ref: "#/$defs/damping"}
+              seed: {type: integer, minimum: 0}
+              restarts: {type: integer, minimum: 1, maximum: 100}
           elastic:   # rotorabs.studies.beyond_elastic_design (names: its OBJECTIVES, CONSTRAINTS)
             type: object
             additionalProperties: false

@@ -45,7 +45,8 @@ from rotorabs.studies.two_dof import MODES, stroke_per_lag
 
 __all__ = ["VARIABLES", "BOUNDS", "STROKE_LIMIT", "REFERENCE_LABEL", "THESIS_LABEL", "DEVICE_STATIC_LIMIT",
            "min_damping_ratio", "stroke_r_per_degree", "performance", "s2_quantities", "s2_problem",
-           "least_static_offset", "thesis_designs", "reference_design", "pareto_fronts", "findings"]
+           "least_static_offset", "thesis_designs", "reference_design", "QUANTITY_ATTRS", "named_designs",
+           "named_design_findings", "pareto_fronts", "findings"]
 
 VARIABLES = ("a", "zeta_a", "alpha_m", "alpha_f")
 """The S2 design variables, in the model's argument order."""
@@ -214,6 +215,124 @@ def reference_design(thesis_claims, *, stroke_limit=STROKE_LIMIT, nu_zeta=0.7, z
              "optimiser_polished": int(solution.polished),
              "bounds": "; ".join(f"{v} in [{lo:g}, {hi:g}]" for v, (lo, hi) in BOUNDS.items())}
     return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+QUANTITY_ATTRS = {"min_damping_ratio": MIN_DAMPING_ATTRS, "absorber_stroke_per_lag_degree": STROKE_ATTRS,
+                  "static_offset": STATIC_OFFSET_ATTRS}
+"""Units and long names of the S2 vocabulary (:func:`s2_quantities`)."""
+
+
+def _meets(problem: design.Problem, values: dict) -> np.ndarray:
+    """Which of the designs ``values`` (name -> array, variables and quantities) lie within the problem's
+    bounds and meet its limits (bounds to 1e-9, limits to 1e-6 of their size, relative)."""
+    ok = np.ones(np.shape(values["a"]), dtype=bool)
+    for v, (lo, hi) in problem.variables.items():
+        ok &= (values[v] >= lo * (1 - 1e-9)) & (values[v] <= hi * (1 + 1e-9))
+    for c in problem.constraints:
+        slack = 1e-6 * max(1.0, abs(c.upper) if np.isfinite(c.upper) else abs(c.lower))
+        ok &= (values[c.name] >= c.lower - slack) & (values[c.name] <= c.upper + slack)
+    return ok
+
+
+def named_designs(thesis_claims, problems: dict, *, nu_zeta=0.7, zeta_L=0.0, seed=0, restarts=2,
+                  **solve_options) -> xr.Dataset:
+    """Design problems posed by name on the S2 vocabulary, each solved and checked by the plain S2 analysis.
+
+    ``problems``: label -> ``{objective: {name, sense}, constraints: {name: {lower, upper}}, bounds}``; names
+    from :func:`s2_quantities` (a constraint may also name a design variable: a budget), ``bounds`` a
+    mapping of :data:`VARIABLES` to ``(lower, upper)`` (default :data:`BOUNDS`). Each is solved by
+    :func:`rotorabs.design.solve` (``seed``, ``restarts``, ``solve_options``) with the thesis designs
+    (Table 5-3 at ``alpha_f = 1``, :func:`thesis_designs`) among the starts. Over ``problem``: the design,
+    every quantity by the plain analysis (``s2.modal_sweep``, ``s2.absorber_amplitude_1rev``; the static
+    offset in closed form), ``objective_value`` (the objective's verified value), ``optimiser_objective``,
+    ``feasible`` (every limit met by the verified values, within 1e-6 relative), ``thesis_best_case`` and
+    ``thesis_best_objective`` (the best thesis design meeting the same limits and bounds) and ``gain``
+    (verified optimum beyond it, in the objective's sense); text variables ``objective``, ``sense``,
+    ``constraints``.
+    """
+    thesis = thesis_designs(thesis_claims, nu_zeta, zeta_L)
+    thesis["static_offset"] = model.static_offset(thesis["a"].to_numpy(), thesis["alpha_f"].to_numpy(), nu_zeta)
+    labels = list(problems)
+    rows, meta, spec_limits = [], [], []
+    for label in labels:
+        spec = problems[label]
+        bounds = {v: tuple(spec.get("bounds", {}).get(v, BOUNDS[v])) for v in VARIABLES}
+        objective = spec["objective"]
+        problem = design.named_problem(bounds, s2_quantities(nu_zeta=nu_zeta, zeta_L=zeta_L), objective["name"],
+                                       sense=objective["sense"], constraints=spec.get("constraints") or {})
+        solution = design.solve(problem, seed=seed, restarts=restarts,
+                                starts={v: thesis[v].to_numpy() for v in VARIABLES}, **solve_options)
+        rows.append(solution.x)
+        meta.append((objective, problem, solution.objective))
+        spec_limits.append(dict(spec.get("constraints") or {}))
+    designs = pd.DataFrame(rows, columns=list(VARIABLES))
+    damping, stroke = _verified(designs, nu_zeta, zeta_L)
+    verified = {"min_damping_ratio": damping.min(axis=1), "absorber_stroke_per_lag_degree": stroke,
+                "static_offset": model.static_offset(designs["a"].to_numpy(), designs["alpha_f"].to_numpy(),
+                                                     nu_zeta)}
+    out = {k: [] for k in ("objective", "sense", "constraints", "value", "optimiser", "feasible", "best_case",
+                           "best", "gain")}
+    for i, (objective, problem, optimiser) in enumerate(meta):
+        sign = 1.0 if problem.maximise else -1.0
+        values = {**{v: designs[v].to_numpy()[i] for v in VARIABLES}, **{k: v[i] for k, v in verified.items()}}
+        feasible_thesis = _meets(problem, {k: thesis[k].to_numpy() for k in (*VARIABLES, *QUANTITY_ATTRS)})
+        score = np.where(feasible_thesis, sign * thesis[objective["name"]].to_numpy(), -np.inf)
+        has_best = bool(np.isfinite(score.max()))
+        best = float(thesis[objective["name"]].to_numpy()[score.argmax()]) if has_best else np.nan
+        out["objective"].append(objective["name"])
+        out["sense"].append(objective["sense"])
+        limits = spec_limits[i]
+        out["constraints"].append("; ".join(f"{name} in [{lim.get('lower', -np.inf):g}, {lim.get('upper', np.inf):g}]"
+                                            for name, lim in limits.items()) or "none")
+        out["value"].append(values[objective["name"]])
+        out["optimiser"].append(optimiser)
+        out["feasible"].append(bool(_meets(problem, {k: np.atleast_1d(v) for k, v in values.items()})[0]))
+        out["best_case"].append(str(thesis["id"].to_numpy()[score.argmax()]) if has_best else "")
+        out["best"].append(best)
+        out["gain"].append(sign * (values[objective["name"]] - best))
+    dims = ("problem",)
+    data = {
+        **_design_variables(designs.to_dict("list"), dims),
+        **{k: variable(verified[k], dims, *attrs) for k, attrs in QUANTITY_ATTRS.items()},
+        "objective": variable(np.array(out["objective"]), dims, "1", "objective: a name of the S2 vocabulary"),
+        "sense": variable(np.array(out["sense"]), dims, "1", "maximise or minimise"),
+        "constraints": variable(np.array(out["constraints"]), dims, "1", "limits of the problem"),
+        "objective_value": variable(np.array(out["value"]), dims, "1", "objective at the design, plain S2 analysis"),
+        "optimiser_objective": variable(np.array(out["optimiser"]), dims, "1", "objective, the optimiser's value"),
+        "feasible": variable(np.array(out["feasible"], dtype="i1"), dims, "1", "the design meets every limit",
+                             flag_values=np.array([0, 1], dtype="i1"), flag_meanings="infeasible feasible"),
+        "thesis_best_case": variable(np.array(out["best_case"]), dims, "1",
+                                     "thesis claim id of the best thesis design meeting the limits (empty: none)"),
+        "thesis_best_objective": variable(np.array(out["best"]), dims, "1", "objective of that thesis design"),
+        "gain": variable(np.array(out["gain"]), dims, "1",
+                         "design beyond the best thesis design, in the objective's sense (positive: better)"),
+    }
+    coords = {"problem": labelled_coordinate("problem", labels, "design problem (config beyond.design.problems)"),
+              **scalar_coordinates({"nu_zeta": nu_zeta, "zeta_L": zeta_L})}
+    attrs = {"optimiser_seed": seed, "optimiser_restarts": restarts,
+             "optimiser_options": ", ".join(f"{k}={v}" for k, v in solve_options.items()) or "defaults"}
+    return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def named_design_findings(ds: xr.Dataset) -> pd.DataFrame:
+    """:func:`named_designs` as statements with numbers: columns ``id, statement, value, unit, note``."""
+    rows = []
+    for label in ds["problem"].values.astype(str):
+        p = ds.sel(problem=label)
+        objective, sense = str(p["objective"].values), str(p["sense"].values)
+        text = ", ".join(f"{v} = {float(p[v]):.4f}" for v in VARIABLES)
+        rows += [
+            (f"beyond.design.{label}.optimum", f"{sense} {objective} subject to {str(p['constraints'].values)}",
+             float(p["objective_value"]), "1",
+             f"{text}; plain S2 analysis; meets the limits: {'yes' if int(p['feasible']) else 'no'}"),
+            (f"beyond.design.{label}.verified", "optimiser's value minus the plain S2 analysis'",
+             float(p["optimiser_objective"]) - float(p["objective_value"]), "1", ""),
+            (f"beyond.design.{label}.gain", "optimum beyond the best thesis design meeting the same limits",
+             float(p["gain"]), "1", str(p["thesis_best_case"].values) or "no thesis design meets the limits"),
+        ]
+    frame = pd.DataFrame(rows, columns=["id", "statement", "value", "unit", "note"])
+    frame["value"] = [significant(v) if isinstance(v, float) else v for v in frame["value"]]
+    return frame
 
 
 PERFORMANCE = (*VARIABLES, "min_damping_ratio", "absorber_stroke_per_lag_degree")

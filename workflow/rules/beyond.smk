@@ -4,6 +4,7 @@ BEYOND = config["beyond"]
 BEYOND_DATA = {"hammond": "results/beyond/hammond_stability.nc",
                "design": "results/beyond/absorber_design.nc",
                "design_fronts": "results/beyond/absorber_design_fronts.nc",
+               "design_problems": "results/beyond/absorber_design_problems.nc",
                "ground_resonance_design": "results/beyond/ground_resonance_design.nc",
                "elastic_design": "results/beyond/elastic_design.nc",
                "failures": "results/beyond/failed_absorber_stability.nc",
@@ -37,6 +38,11 @@ BEYOND_TABLES = [
                  "stroke limit of 0.02 R per degree of lag (S2 rigid blade), against the best thesis design",
                  f"{BEYOND_DATA['design']}, {BEYOND_DATA['design_fronts']}",
                  "rotorabs.studies.beyond_design.findings", reference="design", fronts="design_fronts"),
+    report_table("beyond-design-problems-findings", "beyond_design_problems_findings",
+                 "Beyond the thesis: the absorber design problems named in config (beyond.design.named) on the S2 "
+                 "rigid blade, each optimum checked by the plain S2 analysis, against the best thesis design",
+                 BEYOND_DATA["design_problems"], "rotorabs.studies.beyond_design.named_design_findings",
+                 ds="design_problems"),
     report_table("beyond-ground-resonance-design-findings", "beyond_ground_resonance_design_findings",
                  "Beyond the thesis: the absorber that maximises the ground-resonance margin (smallest decay rate over "
                  "the lag/roll coalescence window, S3 AFDD rotor-body model) under absorber mass limits, against the "
@@ -139,6 +145,28 @@ rule beyond_design_fronts:
         "results/logs/beyond_design_fronts.log",
     benchmark:
         "results/benchmarks/beyond_design_fronts.tsv"
+    priority: BEFORE_FIGURES
+    conda:
+        ENV
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule beyond_design_problems:
+    """The absorber design problems named in config on the S2 vocabulary, each checked by the plain S2 analysis."""
+    input:
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        BEYOND_DATA["design_problems"],
+    params:
+        function="rotorabs.studies.beyond_design.named_designs",
+        kwargs=plain(BEYOND["design"]["named"]),
+        title="Beyond the thesis: absorber design problems named in config (S2 rigid blade with radial absorber)",
+        solver=solver("rotorabs.studies.beyond_design"),
+    log:
+        "results/logs/beyond_design_problems.log",
+    benchmark:
+        "results/benchmarks/beyond_design_problems.tsv"
     priority: BEFORE_FIGURES
     conda:
         ENV
@@ -378,6 +406,7 @@ rule beyond_tables:
         hammond=BEYOND_DATA["hammond"],
         design=BEYOND_DATA["design"],
         design_fronts=BEYOND_DATA["design_fronts"],
+        design_problems=BEYOND_DATA["design_problems"],
         ground_resonance_design=BEYOND_DATA["ground_resonance_design"],
         elastic_design=BEYOND_DATA["elastic_design"],
         failures=BEYOND_DATA["failures"],

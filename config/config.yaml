@@ -242,7 +242,7 @@ beyond:
       passes: 0       # no re-refining passes, no SLSQP polish: together 60 % of the job, they moved the
       polish: false   # fronts by < 4e-5 (relative), the spread between seeds (docs/models/absorber_design.md)
     named:          # design problems posed by name on the S2 vocabulary: results/beyond/absorber_design_problems.nc
-      problems:     # label -> objective {name, sense}, constraints {name: {lower, upper}}, optional bounds {variable: [lo, hi]}
+      problems:     # label (s2_...) -> objective {name, sense}, constraints {name: {lower, upper}}, optional bounds {variable: [lo, hi]}
         s2_max_damping_mass2:     # the reference problem with an absorber mass budget of 2 % of the blade
           objective: {name: min_damping_ratio, sense: maximise}
           constraints: {absorber_stroke_per_lag_degree: {upper: 0.02}, alpha_m: {upper: 0.02}}

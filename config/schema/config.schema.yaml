@@ -646,7 +646,7 @@ properties:
               problems:
                 type: object
                 minProperties: 1
-                propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
+                propertyNames: {pattern: "^s2_[a-z0-9_]+$"}   # a label names its model, like s2_min_damping_stroke2
                 additionalProperties:
                   type: object
                   additionalProperties: false

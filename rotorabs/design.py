@@ -305,6 +305,51 @@ def solve(problem: Problem, *, seed: int, restarts: int = 1, refine: int = 2, po
     )
 
 
+def meets(problem: Problem, values: Mapping[str, np.ndarray], *, variables=None, bound_rtol: float = 0.0,
+          limit_tol: float = 0.0) -> np.ndarray:
+    """Which of a batch of evaluated designs lie within the bounds of ``variables`` (default: all of the
+    problem's) and meet every constraint's limits.
+
+    ``values``: name -> array over the designs, holding those variables and each constraint's quantity
+    (e.g. recomputed by a plain study). ``bound_rtol`` widens each bound by that fraction of itself;
+    ``limit_tol`` each limit by that fraction of its size (at least 1; the upper limit's if finite).
+    """
+    names = problem.variables if variables is None else variables
+    ok = np.ones(np.shape(next(iter(values.values()))), dtype=bool)
+    for v in names:
+        lo, hi = problem.variables[v]
+        ok &= (values[v] >= lo * (1 - bound_rtol)) & (values[v] <= hi * (1 + bound_rtol))
+    for c in problem.constraints:
+        slack = limit_tol * max(1.0, abs(c.upper) if np.isfinite(c.upper) else abs(c.lower))
+        ok &= (values[c.name] >= c.lower - slack) & (values[c.name] <= c.upper + slack)
+    return ok
+
+
+def best_within_limits(problem: Problem, objective_values, admissible, budget_values=None, budget_limits=(np.inf,)):
+    """For each of ``budget_limits``, the best of a batch of designs by ``objective_values`` (in the problem's
+    sense) among those ``admissible`` (e.g. :func:`meets`) whose ``budget_values`` do not exceed the limit
+    (without a budget: the best admissible design, one limit).
+
+    Returns ``(index, found, best_objective)`` over the limits: the best design's index, whether one
+    qualified, and its objective (NaN where none did).
+    """
+    objective_values = np.asarray(objective_values, dtype=float)
+    sign = 1.0 if problem.maximise else -1.0
+    budget = np.zeros(objective_values.shape) if budget_values is None else np.asarray(budget_values)
+    allowed = admissible & (budget <= np.asarray(budget_limits, dtype=float)[:, None])
+    score = np.where(allowed, sign * objective_values, -np.inf)
+    best, found = score.argmax(axis=1), np.isfinite(score.max(axis=1))
+    return best, found, np.where(found, objective_values[best], np.nan)
+
+
+def limits_text(problem: Problem) -> dict[str, str]:
+    """The problem's constraints and bounds as text (dataset attributes): ``constraints`` (``"none"`` if it has
+    none) and ``bounds``."""
+    return {"constraints": "; ".join(f"{c.name} in [{c.lower:g}, {c.upper:g}]" for c in problem.constraints)
+            or "none",
+            "bounds": "; ".join(f"{v} in [{lo:g}, {hi:g}]" for v, (lo, hi) in problem.variables.items())}
+
+
 def nondominated(values, maximise) -> np.ndarray:
     """Mask of the non-dominated rows of a batch of evaluated designs.
 

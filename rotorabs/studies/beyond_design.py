@@ -222,16 +222,9 @@ QUANTITY_ATTRS = {"min_damping_ratio": MIN_DAMPING_ATTRS, "absorber_stroke_per_l
 """Units and long names of the S2 vocabulary (:func:`s2_quantities`)."""
 
 
-def _meets(problem: design.Problem, values: dict) -> np.ndarray:
-    """Which of the designs ``values`` (name -> array, variables and quantities) lie within the problem's
-    bounds and meet its limits (bounds to 1e-9, limits to 1e-6 of their size, relative)."""
-    ok = np.ones(np.shape(values["a"]), dtype=bool)
-    for v, (lo, hi) in problem.variables.items():
-        ok &= (values[v] >= lo * (1 - 1e-9)) & (values[v] <= hi * (1 + 1e-9))
-    for c in problem.constraints:
-        slack = 1e-6 * max(1.0, abs(c.upper) if np.isfinite(c.upper) else abs(c.lower))
-        ok &= (values[c.name] >= c.lower - slack) & (values[c.name] <= c.upper + slack)
-    return ok
+NAMED_TOLERANCES = {"bound_rtol": 1e-9, "limit_tol": 1e-6}
+"""How far a verified design may sit beyond a bound (relative) or a limit (relative to its size, at least 1)
+and still count as meeting it in :func:`named_designs` (the optimiser stops on the limit)."""
 
 
 def named_designs(thesis_claims, problems: dict, *, nu_zeta=0.7, zeta_L=0.0, seed=0, restarts=2,
@@ -275,10 +268,10 @@ def named_designs(thesis_claims, problems: dict, *, nu_zeta=0.7, zeta_L=0.0, see
     for i, (objective, problem, optimiser) in enumerate(meta):
         sign = 1.0 if problem.maximise else -1.0
         values = {**{v: designs[v].to_numpy()[i] for v in VARIABLES}, **{k: v[i] for k, v in verified.items()}}
-        feasible_thesis = _meets(problem, {k: thesis[k].to_numpy() for k in (*VARIABLES, *QUANTITY_ATTRS)})
-        score = np.where(feasible_thesis, sign * thesis[objective["name"]].to_numpy(), -np.inf)
-        has_best = bool(np.isfinite(score.max()))
-        best = float(thesis[objective["name"]].to_numpy()[score.argmax()]) if has_best else np.nan
+        feasible_thesis = design.meets(problem, {k: thesis[k].to_numpy() for k in (*VARIABLES, *QUANTITY_ATTRS)},
+                                       **NAMED_TOLERANCES)
+        (index,), (has_best,), (best,) = design.best_within_limits(problem, thesis[objective["name"]].to_numpy(),
+                                                                   feasible_thesis)
         out["objective"].append(objective["name"])
         out["sense"].append(objective["sense"])
         limits = spec_limits[i]
@@ -286,8 +279,9 @@ def named_designs(thesis_claims, problems: dict, *, nu_zeta=0.7, zeta_L=0.0, see
                                             for name, lim in limits.items()) or "none")
         out["value"].append(values[objective["name"]])
         out["optimiser"].append(optimiser)
-        out["feasible"].append(bool(_meets(problem, {k: np.atleast_1d(v) for k, v in values.items()})[0]))
-        out["best_case"].append(str(thesis["id"].to_numpy()[score.argmax()]) if has_best else "")
+        out["feasible"].append(bool(design.meets(problem, {k: np.atleast_1d(v) for k, v in values.items()},
+                                                 **NAMED_TOLERANCES)[0]))
+        out["best_case"].append(str(thesis["id"].to_numpy()[index]) if has_best else "")
         out["best"].append(best)
         out["gain"].append(sign * (values[objective["name"]] - best))
     dims = ("problem",)

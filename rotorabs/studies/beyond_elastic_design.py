@@ -229,15 +229,9 @@ def elastic_design(*, rotor="bo105", bounds=None, alpha_m_limits=DEFAULT_ALPHA_M
     front = {**optimum, **{k: f(optimum) for k, f in quantities(**model).items()}}
     verified = plain_quantities(pd.DataFrame(optimum), **model)
     sign = 1.0 if problem.maximise else -1.0
-    feasible_thesis = np.ones(len(thesis), dtype=bool)
-    for v, (lo, hi) in problem.variables.items():
-        feasible_thesis &= (thesis[v].to_numpy() >= lo) & (thesis[v].to_numpy() <= hi)
-    for c in problem.constraints:
-        feasible_thesis &= (thesis_values[c.name] >= c.lower) & (thesis_values[c.name] <= c.upper)
-    alpha_m = thesis["alpha_m"].to_numpy()
-    score = np.where(feasible_thesis & (alpha_m <= limits[:, None]), sign * thesis_values[objective], -np.inf)
-    best, has_best = score.argmax(axis=1), np.isfinite(score.max(axis=1))
-    best_objective = np.where(has_best, thesis_values[objective][best], np.nan)
+    feasible_thesis = design.meets(problem, {**{v: thesis[v].to_numpy() for v in VARIABLES}, **thesis_values})
+    best, has_best, best_objective = design.best_within_limits(problem, thesis_values[objective], feasible_thesis,
+                                                               thesis["alpha_m"].to_numpy(), limits)
     units, name = QUANTITY_ATTRS[objective]
     labels = [f"a{a:g}_zeta{z:g}_alpha_m{m:g}"
               for a, z, m in thesis[["a", "zeta_a", "alpha_m"]].itertuples(index=False)]
@@ -268,10 +262,7 @@ def elastic_design(*, rotor="bo105", bounds=None, alpha_m_limits=DEFAULT_ALPHA_M
         "collective": variable(float(np.degrees(coll)), (), "degree", "blade collective pitch of the modes"),
         "n_elements": variable(int(n_elements), (), "1", "number of beam elements"),
     }
-    attrs = {"rotor": rotors.load(rotor).name, "objective": objective, "sense": sense,
-             "constraints": "; ".join(f"{c.name} in [{c.lower:g}, {c.upper:g}]" for c in problem.constraints)
-             or "none",
-             "bounds": "; ".join(f"{v} in [{lo:g}, {hi:g}]" for v, (lo, hi) in problem.variables.items()),
+    attrs = {"rotor": rotors.load(rotor).name, "objective": objective, "sense": sense, **design.limits_text(problem),
              "optimiser_seed": seed, "optimiser_restarts": restarts, "optimiser_tol": tol,
              "optimiser_options": ", ".join(f"{k}={v}" for k, v in solve_options.items()) or "defaults",
              "optimiser_evaluations": int(swept["evaluations"].sum())}

@@ -173,13 +173,10 @@ def ground_resonance_design(rotor, *, rpm, bounds, alpha_m_limits, thesis_cases,
                                                                 tuning_rpm=tuning_rpm).items()}}
     verified = plain_quantities(rotor, rpm, pd.DataFrame(optimum), **plain)
     sign = 1.0 if problem.maximise else -1.0
-    alpha_m = thesis["alpha_m"].to_numpy()
-    feasible_thesis = (alpha_m >= problem.variables["alpha_m"][0]) & (alpha_m <= problem.variables["alpha_m"][1])
-    for c in problem.constraints:
-        feasible_thesis &= (thesis_values[c.name] >= c.lower) & (thesis_values[c.name] <= c.upper)
-    score = np.where(feasible_thesis & (alpha_m <= limits[:, None]), sign * thesis_values[objective], -np.inf)
-    best, has_best = score.argmax(axis=1), np.isfinite(score.max(axis=1))
-    best_objective = np.where(has_best, np.asarray(thesis_values[objective])[best], np.nan)
+    thesis_arrays = {k: np.asarray(v) for k, v in thesis_values.items()}
+    feasible_thesis = design.meets(problem, thesis_arrays, variables=("alpha_m",))
+    best, has_best, best_objective = design.best_within_limits(problem, thesis_arrays[objective], feasible_thesis,
+                                                               thesis_arrays["alpha_m"], limits)
     units, name = QUANTITY_ATTRS[objective]
     labels = [f"a{a:g}_zeta{z:g}_alpha_m{m:g}" for a, z, m in thesis[list(VARIABLES)].itertuples(index=False)]
     dims, cases = ("alpha_m_limit",), ("thesis_case",)
@@ -208,10 +205,7 @@ def ground_resonance_design(rotor, *, rpm, bounds, alpha_m_limits, thesis_cases,
             ("design_rpm", design_rpm, "rotor speed of min_damping_ratio"),
             ("tuning_rpm", tuning_rpm, "rotor speed where alpha_f = 1 (Eq. 3.84)"))},
     }
-    attrs = {"objective": objective, "sense": sense,
-             "constraints": "; ".join(f"{c.name} in [{c.lower:g}, {c.upper:g}]" for c in problem.constraints)
-             or "none",
-             "bounds": "; ".join(f"{v} in [{lo:g}, {hi:g}]" for v, (lo, hi) in problem.variables.items()),
+    attrs = {"objective": objective, "sense": sense, **design.limits_text(problem),
              "optimiser_seed": seed, "optimiser_restarts": restarts, "optimiser_tol": tol,
              "optimiser_options": ", ".join(f"{k}={v}" for k, v in solve_options.items()) or "defaults",
              "optimiser_evaluations": int(swept["evaluations"].sum())}

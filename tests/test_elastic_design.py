@@ -7,6 +7,7 @@ none is copied from the optimiser's output.
 
 import numpy as np
 import pytest
+from drawing import drawn
 
 from rotorabs import design
 from rotorabs.datasets import check_conventions
@@ -142,15 +143,10 @@ def test_findings_ids_are_unique_and_state_the_gain(front):
 
 
 def test_the_figure_draws_the_dataset(front):
-    import matplotlib.pyplot as plt
-
     from rotorabs.figures import beyond_elastic_design as figure
 
-    fig = figure.draw({"elastic_design": front}, "beyond-elastic-design")
-    try:
+    with drawn(figure, {"elastic_design": front}, "beyond-elastic-design") as fig:
         lines = {line.get_label(): line for line in fig.axes[0].get_lines()}
         np.testing.assert_allclose(lines["front (optimiser)"].get_ydata(), front["elastic_lag_damping_ratio"].values)
         points = np.vstack([c.get_offsets() for c in fig.axes[0].collections])
         assert len(points) == front.sizes["thesis_case"]
-    finally:
-        plt.close(fig)

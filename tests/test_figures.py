@@ -7,12 +7,12 @@ the figure modules.
 
 import importlib
 import re
-from contextlib import contextmanager
 from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from drawing import drawn
 from matplotlib.contour import QuadContourSet
 from matplotlib.patches import Rectangle
 
@@ -206,21 +206,11 @@ def beyond(chapter5):
             "spinup": beyond_spinup.spinup_study(ramp_times=(10.0,), cases=("absorbers",))}
 
 
-@contextmanager
-def _drawn(module, datasets, number):
-    """Figure ``number`` of a family module, drawn from ``datasets`` and closed after the block."""
-    fig = module.draw(datasets, number)
-    try:
-        yield fig
-    finally:
-        plt.close(fig)
-
-
 def _each(family, datasets, check):
     """Draw every figure of ``family`` and run ``check(fig, spec, number)`` on it."""
     module = _module(family)
     for number in module.FIGURES:
-        with _drawn(module, datasets, number) as fig:
+        with drawn(module, datasets, number) as fig:
             check(fig, module.FIGURES[number], number)
 
 
@@ -252,7 +242,7 @@ def test_hammond_figure_shows_both_cases_and_the_stability_boundary(beyond):
     from rotorabs.figures import beyond_hammond as module
 
     ds = beyond["hammond"]
-    with _drawn(module, beyond, "beyond-hammond-stability") as fig:
+    with drawn(module, beyond, "beyond-hammond-stability") as fig:
         growth, frequency = fig.axes[:2]
         curves = [line for line in _lines(growth) if line.get_linestyle() == "-"]
         assert len(curves) == ds.sizes["case"]
@@ -267,7 +257,7 @@ def test_articulated_figure_shows_each_mass_ratio_and_the_margin_map(beyond):
     from rotorabs.figures import beyond_articulated as module
 
     best = beyond["minimum_mass"]
-    with _drawn(module, beyond, "beyond-articulated-absorbers") as fig:
+    with drawn(module, beyond, "beyond-articulated-absorbers") as fig:
         curves = _lines(fig.axes[0])
         for mu in best["mass_ratio"].values:
             expected = best["best_max_real_part"].sel(mass_ratio=mu).values
@@ -279,17 +269,17 @@ def test_articulated_figure_shows_each_mass_ratio_and_the_margin_map(beyond):
 def test_design_and_failure_figures_show_their_datasets(beyond):
     from rotorabs.figures import beyond_design, beyond_failures
 
-    with _drawn(beyond_design, beyond, "beyond-design-front") as fig:
+    with drawn(beyond_design, beyond, "beyond-design-front") as fig:
         optimum = beyond["design"].sel(design="s2_min_damping_stroke2")
         stars = [line for line in fig.axes[0].get_lines() if line.get_marker() == "*"]
         assert any(np.isclose(line.get_ydata()[0], 100 * float(optimum["min_damping_ratio"])) for line in stars)
     failures = beyond["failures"]
-    with _drawn(beyond_failures, beyond, "beyond-failures-stability") as fig:
+    with drawn(beyond_failures, beyond, "beyond-failures-stability") as fig:
         curves = _lines(fig.axes[0])
         band = failures["body_band_decay_rate"].isel(a=0, zeta_a=0, alpha_m=0)
         for failure in failures["failure"].values:
             assert any(np.allclose(line.get_ydata(), band.sel(failure=failure), equal_nan=True) for line in curves)
-    with _drawn(beyond_failures, beyond, "beyond-failures-spread") as fig:
+    with drawn(beyond_failures, beyond, "beyond-failures-spread") as fig:
         assert "P(unstable)" in fig.axes[0].get_ylabel()
 
 
@@ -297,7 +287,7 @@ def test_vibration_figure_shows_loads_and_damping_per_station(beyond):
     from rotorabs.figures import beyond_vibration as module
 
     ds = beyond["vibration"]
-    with _drawn(module, beyond, "beyond-vibration-tradeoff") as fig:
+    with drawn(module, beyond, "beyond-vibration-tradeoff") as fig:
         loads, damping = fig.axes[:2]
         for a in ds["a"].values:
             assert any(np.allclose(line.get_ydata(), ds["hub_load_index"].sel(a=a)) for line in _lines(loads))
@@ -309,7 +299,7 @@ def test_spinup_figure_shows_the_unstable_band_and_each_ramp(beyond):
     from rotorabs.figures import beyond_spinup as module
 
     ds = beyond["spinup"]
-    with _drawn(module, beyond, "beyond-spinup") as fig:
+    with drawn(module, beyond, "beyond-spinup") as fig:
         stability, envelope = fig.axes[:2]
         assert any(np.allclose(line.get_ydata(), ds["max_real_part"].sel(case="absorbers"))
                    for line in _lines(stability))
@@ -321,18 +311,18 @@ def test_harvesting_figures_show_the_datasets(beyond):
     from rotorabs.figures import beyond_harvesting as module
 
     load = beyond["load"]
-    with _drawn(module, beyond, "beyond-harvesting-load") as fig:
+    with drawn(module, beyond, "beyond-harvesting-load") as fig:
         damping, power = fig.axes[:2]
         solid = [line for line in _lines(damping) if line.get_linestyle() == "-"]
         for line, kt in zip(solid, load["force_constant"].values, strict=True):
             np.testing.assert_allclose(line.get_ydata(), 100 * load["lag_damping_ratio"].sel(force_constant=kt))
         assert len(_lines(power)) == load.sizes["force_constant"] and "W" in power.get_ylabel()
     flight = beyond["flight"]
-    with _drawn(module, beyond, "beyond-harvesting-flight") as fig:
+    with drawn(module, beyond, "beyond-harvesting-flight") as fig:
         assert len(fig.axes) == flight.sizes["zeta_a"]
-        drawn = sorted(y for ax in fig.axes for line in _lines(ax) if line.get_marker() == "o"
+        plotted = sorted(y for ax in fig.axes for line in _lines(ax) if line.get_marker() == "o"
                        for y in line.get_ydata())
-        np.testing.assert_allclose(drawn, np.sort(flight["harvested_power"].values.ravel()))
+        np.testing.assert_allclose(plotted, np.sort(flight["harvested_power"].values.ravel()))
 
 
 def test_cases_and_views_follow_the_thesis_list_of_figures():
@@ -777,7 +767,7 @@ def test_layout_keeps_every_text_inside_the_figure_and_off_other_axes(family, re
     datasets = request.getfixturevalue(FIXTURE_OF[family[:2]])
     module = _module(family)
     for number in list(module.FIGURES)[:2]:
-        with _drawn(module, datasets, number) as fig:
+        with drawn(module, datasets, number) as fig:
             renderer = fig.canvas.get_renderer()
             fig.canvas.draw()
             canvas = fig.bbox

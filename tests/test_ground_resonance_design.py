@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+from drawing import drawn
 
 from rotorabs import config as C
 from rotorabs import design
@@ -159,17 +160,12 @@ def test_findings_state_the_gain_in_numbers(front):
 
 
 def test_the_front_figure_draws_the_dataset(front):
-    import matplotlib.pyplot as plt
-
     from rotorabs.figures import beyond_ground_resonance_design as figure
 
-    fig = figure.draw({"ground_resonance": front}, "beyond-ground-resonance-front")
-    try:
+    with drawn(figure, {"ground_resonance": front}, "beyond-ground-resonance-front") as fig:
         lines = {line.get_label(): line for line in fig.axes[0].get_lines()}
         np.testing.assert_allclose(lines["front (optimiser)"].get_ydata(), front["ground_resonance_margin"].values)
         np.testing.assert_allclose(lines["front designs, plain S3 study"].get_ydata(),
                                    front["verified_ground_resonance_margin"].values)
         points = np.vstack([c.get_offsets() for c in fig.axes[0].collections])
         assert len(points) == front.sizes["thesis_case"]
-    finally:
-        plt.close(fig)

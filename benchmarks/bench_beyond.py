@@ -3,7 +3,8 @@
 Run as a script: ``python benchmarks/bench_beyond.py``.
 - Failed absorber (AFDD rotor, 22 states): a 300-point RPM sweep (200-880 RPM) of one failure case (``spring_broken``,
   the reference absorber) batched in one stacked Floquet integration, against the same analysis called
-  one RPM point at a time (30 points, scaled to 300).
+  one RPM point at a time (30 points, scaled to 300); then every failure state's batched sweep with its
+  step counts (a failed damper leaves a lightly damped fast absorber mode that needs the most steps).
 - Hammond (1974) rotor: the 300-point sweep of one case (one damper inoperative, 10-40 rad/s), batched
   against a point-by-point loop (30 points, scaled).
 The baseline is the same (current) code called point by point, so the ratio measures batching, not the
@@ -34,13 +35,19 @@ def report(name, n, batched, loop_per_point):
 def bench_failure_sweep():
     rpm = np.linspace(200.0, 880.0, 300)  # below the tuned absorbers' static divergence (about 900 RPM)
 
-    def sweep(points):
-        return beyond_failures.failure_stability(points, failures=("spring_broken",))
+    def sweep(points, failure="spring_broken"):
+        return beyond_failures.failure_stability(points, failures=(failure,))
 
     batched = min(cpu(lambda: sweep(rpm)) for _ in range(2))
     sample = rpm[::10]
     loop = cpu(lambda: [sweep(np.array([r])) for r in sample]) / sample.size
     report("failed absorber, AFDD rotor, CPU s", rpm.size, batched, loop)
+    for failure in beyond_failures.FAILURES:  # every failure state, batched (the step count depends on it)
+        ds = sweep(rpm, failure)
+        steps = np.unique(ds["rk4_steps"].values[np.isfinite(ds["rk4_steps"].values)], return_counts=True)
+        counts = ", ".join(f"{int(n)}: {c}" for n, c in zip(*steps, strict=True))
+        print(f"  {failure:15s} {min(cpu(lambda f=failure: sweep(rpm, f)) for _ in range(2)):.2f} s CPU "
+              f"(points per RK4 step count {counts})")
 
 
 def bench_hammond_sweep():

@@ -148,6 +148,23 @@ def test_floquet_equals_hill_for_failed_absorbers():
     assert res.dominance.min() < 0.9
 
 
+def test_default_frame_mapping_gives_hill_fixed_frame_exponents():
+    """The default sampling of the frame mapping (16 per revolution) names the fixed-frame harmonic of the
+    least-stable modes as Hill's central eigenvalues do (complex, frequency included); 8 would alias it."""
+    rpm = np.array([300.0, 500.0, 760.0, 880.0])
+    p = _params(rpm[:, None])
+    blades, locked = bf.failure_blades(("damper_failed", "spring_broken", "jammed", "mass_separated"), 0.5, 0.3,
+                                       0.03, NB)
+    blades, locked = {k: v[:, None, :] for k, v in blades.items()}, locked[:, None, :]
+    s, _ = gr.hill_stability(p, NB, blades, locked, n_harmonics=6)
+
+    def distance(res):  # each of Hill's six least-stable exponents to the nearest Floquet one, 1/rev
+        return np.abs(s[..., :6, None] - res.exponents[..., None, :]).min(axis=-1).max()
+
+    assert distance(gr.floquet_stability(p, NB, blades, locked, tol=1e-10)) < 1e-8
+    assert distance(gr.floquet_stability(p, NB, blades, locked, tol=1e-10, n_samples=8)) > 0.5
+
+
 def test_locked_absorber_is_the_system_without_its_degree_of_freedom():
     p = _params(700.0)
     blades = {"a": np.array([1.0, 0.5, 0.5])}

@@ -475,8 +475,8 @@ def _largest_real_part(phi):
     return np.log(np.abs(np.linalg.eigvals(phi[..., -1, :, :]))).max(axis=-1) / (2 * np.pi)
 
 
-def floquet_stability(params, n_blades, blades=None, locked=None, *, tol=1e-7, step_rate=1.0, min_steps=32,
-                      max_steps=8192, n_samples=32, block=128):
+def floquet_stability(params, n_blades, blades=None, locked=None, *, tol=1e-7, step_rate=1.0, min_steps=16,
+                      max_steps=8192, n_samples=16, block=128):
     """Fixed-frame Floquet exponents of the periodic rotating-frame system, batched, with step doubling.
 
     The monodromy over one revolution (``2 pi`` in ``psi``; the same period at every rotor speed,
@@ -496,7 +496,13 @@ def floquet_stability(params, n_blades, blades=None, locked=None, *, tol=1e-7, s
     tol : error tolerance of the largest real part, 1/rev.
     step_rate : ``h |lambda|`` of the first step count.
     min_steps, max_steps : bounds of the step count; ``RuntimeError`` when ``max_steps`` is not enough.
-    n_samples : azimuths per revolution of the frame mapping (a power of two ``<= min_steps``).
+        The first step count keeps ``h |lambda| <= step_rate`` whatever ``min_steps`` is; the floor of
+        16 only saves the integrations a larger one would add where 16 steps already meet ``tol``.
+    n_samples : azimuths per revolution of the frame mapping (a power of two ``<= min_steps``). It must
+        exceed twice the highest multiblade harmonic that carries a mode's energy. For the three-bladed
+        AFDD rotor with one failed absorber that is ``|k| = 4`` (every share beyond it below 1e-8, measured
+        with 64 samples), so 16 resolves it and 8 aliases it; ``tests/test_beyond_failures.py`` checks the
+        default against Hill's method.
     block : batch points integrated together (memory ``~ 4 block`` MB).
 
     Returns

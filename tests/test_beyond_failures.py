@@ -143,7 +143,8 @@ def test_floquet_equals_hill_for_failed_absorbers():
     assert np.abs(real - np.sort(s.real, axis=-1))[..., 4:].max() < 1e-6  # all but the most damped
     # the public Hill driver (Fourier-coefficient matrices) agrees with the direct one
     s2, _ = gr.hill_stability(p, NB, blades, locked, n_harmonics=4)
-    assert np.abs(s2[..., 0] - s[..., 0]).max() < 1e-9
+    # the least-stable conjugate pair (its order within the pair follows round-off: nearest match)
+    assert np.abs(s2[..., :2, None] - s[..., None, :2]).min(axis=-1).max() < 1e-9
     # the failed absorber breaks the isotropy: modes spread over several multiblade harmonics
     assert res.dominance.min() < 0.9
 

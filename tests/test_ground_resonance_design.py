@@ -16,6 +16,7 @@ from drawing import drawn
 from rotorabs import config as C
 from rotorabs import design
 from rotorabs.datasets import check_conventions
+from rotorabs.studies import beyond_failures as bf
 from rotorabs.studies import beyond_ground_resonance_design as gr
 from rotorabs.studies import s3
 
@@ -46,6 +47,34 @@ def test_the_margin_of_a_population_is_the_plain_s3_study_margin():
     for k in range(4):
         sweep = s3.rpm_sweep([720.0], *(population[v][k] for v in gr.VARIABLES), rotor=ROTOR)
         assert damping[k] == pytest.approx(float(sweep["damping_ratio"].min()), rel=1e-10)
+
+
+def test_the_failure_margin_is_the_ground_resonance_band_of_the_plain_failure_study():
+    """The batched vocabulary entry against the failure study run design by design; with a failed damper the
+    least-stable of all modes is the failed absorber's own, above the band, and leaves the band alone."""
+    rng = np.random.default_rng(11)
+    population = {v: rng.uniform(*BOUNDS[v], size=3) for v in gr.VARIABLES}
+    rpm = RPM[::5]
+    margin = gr.quantities(ROTOR, rpm)["failure_margin"](population)
+    for k in range(3):
+        study = bf.failure_stability(rpm, *(population[v][k] for v in gr.VARIABLES), failures=gr.ONE_ABSORBER_FAILURES,
+                                     rotor=ROTOR, tol=gr.FAILURE_TOLERANCE, band_hz=gr.GROUND_RESONANCE_BAND)
+        assert margin[k] == pytest.approx(float(study["body_band_decay_rate"].min()), abs=1e-9)
+        damper = study.sel(failure="damper_failed")
+        below = (damper["decay_rate"] < damper["body_band_decay_rate"] - 1e-9).values
+        assert below.any() and np.all(damper["frequency"].values[below] > gr.GROUND_RESONANCE_BAND)
+
+
+def test_a_failure_margin_constraint_is_met():
+    """The Floquet quantity as a constraint of the optimiser: a small problem on three speeds."""
+    rpm = RPM[::5]
+    problem = gr.gr_problem(ROTOR, rpm, {**BOUNDS, "alpha_m": (0.005, 0.01)},
+                            constraints={"failure_margin": {"lower": 0.3}})
+    solution = design.solve(problem, seed=0, restarts=1, refine=1, popsize=3, maxiter=4, polish=False)
+    assert solution.feasible and solution.constraints["failure_margin"] >= 0.3
+    designs = {v: np.array([solution.x[v]]) for v in gr.VARIABLES}
+    margin, _, _ = gr.failure_margins(ROTOR, rpm, designs)
+    assert float(margin[0]) == pytest.approx(solution.constraints["failure_margin"], abs=1e-9)
 
 
 @pytest.fixture(scope="module")
@@ -150,6 +179,20 @@ def test_reproducible_with_a_seed():
     assert first.x != other.x
 
 
+def test_front_and_thesis_cases_carry_their_failure_margins(front):
+    np.testing.assert_allclose(front["verified_failure_margin"], front["failure_margin"], atol=1e-9)
+    for prefix in ("", "thesis_"):
+        assert np.all(front[f"{prefix}failure_all_modes_decay_rate"] <= front[f"{prefix}failure_margin"] + 1e-12)
+        assert set(front[f"{prefix}worst_failure"].values) <= set(gr.ONE_ABSORBER_FAILURES)
+    case = front.isel(thesis_case=0)
+    study = bf.failure_stability(RPM, *(float(case[f"thesis_{v}"]) for v in gr.VARIABLES),
+                                 failures=gr.ONE_ABSORBER_FAILURES, rotor=ROTOR, tol=gr.FAILURE_TOLERANCE)
+    assert float(case["thesis_failure_margin"]) == pytest.approx(float(study["body_band_decay_rate"].min()), abs=1e-9)
+    table = gr.findings(front).set_index("id")
+    tolerant = int((front["thesis_failure_margin"] > 0).sum())
+    assert table.loc["beyond.gr_design.thesis_failure_tolerant", "value"] == f"{tolerant} of 18"
+
+
 def test_findings_state_the_gain_in_numbers(front):
     table = gr.findings(front).set_index("id")
     for limit in front["alpha_m_limit"].values:
@@ -167,5 +210,7 @@ def test_the_front_figure_draws_the_dataset(front):
         np.testing.assert_allclose(lines["front (optimiser)"].get_ydata(), front["ground_resonance_margin"].values)
         np.testing.assert_allclose(lines["front designs, plain S3 study"].get_ydata(),
                                    front["verified_ground_resonance_margin"].values)
+        np.testing.assert_allclose(lines["front designs, any one absorber failed"].get_ydata(),
+                                   front["verified_failure_margin"].values)
         points = np.vstack([c.get_offsets() for c in fig.axes[0].collections])
-        assert len(points) == front.sizes["thesis_case"]
+        assert len(points) == 2 * front.sizes["thesis_case"]  # intact and with one absorber failed

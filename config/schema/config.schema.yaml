@@ -727,8 +727,8 @@ properties:
           ground_resonance:   # rotorabs.studies.beyond_ground_resonance_design (names: its OBJECTIVES, CONSTRAINTS)
             type: object
             additionalProperties: false
-            required: [rpm, design_rpm, bounds, objective, constraints, alpha_m_limits, seed, restarts, popsize, refine,
-                       passes, polish]
+            required: [rpm, design_rpm, bounds, objective, constraints, alpha_m_limits, failures, failure_tol, seed,
+                       restarts, popsize, refine, passes, polish]
             properties:
               rpm: {$ref: "#/$defs/positive_range"}
               design_rpm: {$ref: "#/$defs/positive"}
@@ -745,11 +745,11 @@ properties:
                 additionalProperties: false
                 required: [name, sense]
                 properties:
-                  name: {enum: [ground_resonance_margin, min_damping_ratio]}
+                  name: {enum: [ground_resonance_margin, min_damping_ratio, failure_margin]}
                   sense: {enum: [maximise, minimise]}
               constraints:
                 type: object
-                propertyNames: {enum: [ground_resonance_margin, min_damping_ratio, alpha_m]}
+                propertyNames: {enum: [ground_resonance_margin, min_damping_ratio, failure_margin, alpha_m]}
                 additionalProperties:
                   type: object
                   additionalProperties: false
@@ -758,6 +758,12 @@ properties:
                     lower: {type: number}
                     upper: {type: number}
               alpha_m_limits: {type: array, minItems: 1, items: {$ref: "#/$defs/positive_fraction"}}
+              failures:
+                type: array
+                minItems: 1
+                uniqueItems: true
+                items: {enum: [spring_broken, damper_failed, jammed, mass_separated]}
+              failure_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1}
               seed: {type: integer, minimum: 0}
               restarts: {type: integer, minimum: 1, maximum: 100}
               popsize: {type: integer, minimum: 3, maximum: 100}

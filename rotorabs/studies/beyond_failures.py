@@ -66,7 +66,7 @@ from rotorabs.studies.beyond_hammond import unstable_ranges as growth_ranges
 from rotorabs.studies.grid import coordinate, labelled_coordinate, parameter_grid
 
 __all__ = ["FAILURES", "FAILURE_MODELS", "FAILED_BLADE", "REFERENCE_CASE", "failure_blades", "absorber_mass",
-           "imbalance", "broken_spring_slide_rate", "failure_stability", "manufacturing_spread",
+           "failure_decay_rates", "imbalance", "broken_spring_slide_rate", "failure_stability", "manufacturing_spread",
            "wilson_interval", "unstable_ranges", "coalescence_window", "findings"]
 
 FAILURE_MODELS = {
@@ -235,6 +235,30 @@ def _least_stable(values, rpm, blades, locked, diverged, tol, band_hz=np.inf):
     return out
 
 
+def failure_decay_rates(rotor, rpm, a, zeta_a, alpha_m, failures=FAILURES, *, tuning_rpm=750.0, stop_position=1.0,
+                        tol=DECAY_TOLERANCE, band_hz=np.inf):
+    """Least-stable fixed-frame decay rates of each failure state for absorber cases given as arrays.
+
+    ``a``, ``zeta_a``, ``alpha_m``: the working absorber of each case, arrays broadcasting to one case
+    shape ``(...)`` (a grid's broadcast values, or a design population ``(n_pop,)``); ``rpm`` (RPM),
+    ``failures``, ``tuning_rpm``, ``stop_position``, ``tol`` (1/s) and ``band_hz`` as in
+    :func:`failure_stability`; ``rotor`` as there or its values. All points are one stacked Floquet
+    integration. Returns ``(result, diverged, blades)``: ``result`` a dict of arrays
+    ``(len(failures), ..., n_rpm)``, ``decay_rate`` and ``error`` (1/s), ``frequency`` (Hz), ``share``,
+    ``steps``, ``band_decay_rate`` (1/s), NaN where ``diverged`` (a working absorber statically diverged);
+    ``blades`` the per-blade parameters of :func:`failure_blades`.
+    """
+    values = _rotor_values(rotor)
+    rpm = np.asarray(rpm, dtype=float)
+    blades, locked = failure_blades(failures, a, zeta_a, alpha_m, int(values["n_blades"]), stop_position)
+    alpha_f, diverged_rpm = model.absorber_frequency_ratio(values, rpm, tuning_rpm)
+    working = ~locked & (blades["alpha_m"] > 0)
+    diverged = np.any(working[..., None, :] & diverged_rpm[:, None], axis=-1)
+    per_blade = {k: b[..., None, :] for k, b in blades.items()}
+    per_blade["alpha_f"] = np.nan_to_num(alpha_f)[:, None]  # diverged points are not integrated
+    return _least_stable(values, rpm, per_blade, locked[..., None, :], diverged, tol, band_hz), diverged, blades
+
+
 def failure_stability(rpm, a=REFERENCE_CASE["a"], zeta_a=REFERENCE_CASE["zeta_a"],
                       alpha_m=REFERENCE_CASE["alpha_m"], failures=FAILURES, *, tuning_rpm=750.0,
                       stop_position=1.0, absorber_mass_basis="flap_inertia", rotor="afdd",
@@ -266,17 +290,12 @@ def failure_stability(rpm, a=REFERENCE_CASE["a"], zeta_a=REFERENCE_CASE["zeta_a"
     ``hub_force_lbf`` (lbf); ``failure_model`` (text).
     """
     values = _rotor_values(rotor)
-    nb = int(values["n_blades"])
     rpm = np.asarray(rpm, dtype=float)
     grid = parameter_grid(a=a, zeta_a=zeta_a, alpha_m=alpha_m)
     v = grid.values
-    blades, locked = failure_blades(failures, v["a"], v["zeta_a"], v["alpha_m"], nb, stop_position)
-    alpha_f, diverged_rpm = model.absorber_frequency_ratio(values, rpm, tuning_rpm)
-    working = ~locked & (blades["alpha_m"] > 0)
-    diverged = np.any(working[..., None, :] & diverged_rpm[:, None], axis=-1)
-    per_blade = {k: b[..., None, :] for k, b in blades.items()}
-    per_blade["alpha_f"] = np.nan_to_num(alpha_f)[:, None]  # diverged points are not integrated
-    res = _least_stable(values, rpm, per_blade, locked[..., None, :], diverged, tol, band_hz)
+    res, diverged, blades = failure_decay_rates(values, rpm, v["a"], v["zeta_a"], v["alpha_m"], failures,
+                                                tuning_rpm=tuning_rpm, stop_position=stop_position, tol=tol,
+                                                band_hz=band_hz)
     offset, force = imbalance(values, rpm, blades["a"], blades["alpha_m"], absorber_mass_basis=absorber_mass_basis)
 
     dims = ("failure",) + grid.dims + ("rpm",)

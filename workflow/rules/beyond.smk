@@ -175,7 +175,7 @@ rule beyond_design_problems:
 
 
 rule beyond_ground_resonance_design:
-    """The S3 absorber with the largest ground-resonance margin per absorber-mass limit, the Table 3-5 cases placed."""
+    """The S3 absorber with the largest ground-resonance margin per mass limit, checked with one absorber failed."""
     input:
         rotor=ROTORS["afdd"],
     output:
@@ -183,7 +183,8 @@ rule beyond_ground_resonance_design:
     params:
         function="rotorabs.studies.beyond_ground_resonance_design.ground_resonance_design",
         kwargs=plain({**BEYOND["design"]["ground_resonance"], "thesis_cases": S3["grid"],
-                      **{k: S3[k] for k in ("tuning_rpm", "label_rpm")}}),
+                      **{k: S3[k] for k in ("tuning_rpm", "label_rpm")},
+                      "stop_position": BEYOND["failures"]["stability"]["stop_position"]}),
         title="Beyond the thesis: absorber design maximising the ground-resonance margin under absorber mass "
               "limits (S3 rotor-body model, AFDD rotor)",
         solver=solver("rotorabs.studies.beyond_ground_resonance_design"),

@@ -283,6 +283,21 @@ beyond:
       refine: 1
       passes: 0
       polish: false
+    response:           # S5 aeroelastic response at the BO-105-type baseline trim (mu = 0.35): results/beyond/response_design.nc
+                        # (rotorabs.studies.beyond_response_design); docs/models/vibration_reduction.md
+      bounds: {a: [0.3, 0.9], zeta_a: [0.05, 1.0], alpha_m: [0.01, 0.05], alpha_f: [0.8, 1.45]}   # alpha_f to about 1/nu_lag (1/rev)
+      objective: {name: hub_load_index, sense: minimise}   # names: hub_load_index (lbf), absorber_stroke (/R), elastic_lag_damping_ratio, elastic_min_damping_ratio, stiffness_ratio
+      constraints:          # name -> {lower, upper}: any of the names above, or alpha_m (the mass budget)
+        elastic_lag_damping_ratio: {lower: 0.03}   # beyond_vibration.REQUIRED_DAMPING: the low end of 3-5 % critical (thesis Section 6)
+        absorber_stroke: {upper: 0.025}            # within the static offset (2.5 % R): the mass never passes its spring's unloaded length
+      n_psi: 72
+      seed: 0
+      restarts: 0           # no exploring evolution (65-85 ms per design, one harmonic-balance solve): the Table 5-3
+      tol: 1.0e-3           # cases start one refining run; within 0.4 % of a 16 x costlier run (docs/models/vibration_reduction.md)
+      popsize: 3
+      refine: 1
+      maxiter: 15
+      polish: false
   failures:         # the AFDD rotor of Chapter 3 with one failed absorber (thesis 7.2.5 item 3); docs/models/failed_absorbers.md
     stability:      # each failure state over the RPM sweep, for absorber cases of Table 3-5
       rpm: {start: 200.0, stop: 1000.0, num: 41}   # 20 RPM steps
@@ -348,4 +363,5 @@ beyond:
     beyond_articulated: ["beyond-articulated-absorbers"]
     beyond_harvesting: ["beyond-harvesting-load", "beyond-harvesting-flight"]
     beyond_vibration: ["beyond-vibration-tradeoff"]
+    beyond_response_design: ["beyond-response-design"]
     beyond_spinup: ["beyond-spinup"]

@@ -79,12 +79,13 @@ BEYOND_FAMILIES = {"beyond_hammond": ["beyond-hammond-stability"],
                    "beyond_design": ["beyond-design-front"],
                    "beyond_failures": ["beyond-failures-stability", "beyond-failures-spread"],
                    "beyond_harvesting": ["beyond-harvesting-load", "beyond-harvesting-flight"],
-                   "beyond_vibration": ["beyond-vibration-tradeoff"], "beyond_spinup": ["beyond-spinup"]}
+                   "beyond_vibration": ["beyond-vibration-tradeoff"], "beyond_spinup": ["beyond-spinup"],
+                   "beyond_response_design": ["beyond-response-design"]}
 """The figure families of the studies beyond the thesis (report chapter "Beyond the thesis")."""
 BEYOND_DATASETS = {"beyond_hammond": ["hammond"], "beyond_articulated": ["map", "minimum_mass"],
                    "beyond_design": ["design", "fronts"], "beyond_failures": ["failures", "spread"],
                    "beyond_harvesting": ["load", "flight"], "beyond_vibration": ["vibration"],
-                   "beyond_spinup": ["spinup"]}
+                   "beyond_spinup": ["spinup"], "beyond_response_design": ["response_design"]}
 
 
 def _module(family):

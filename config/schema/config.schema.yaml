@@ -612,7 +612,7 @@ properties:
       design:
         type: object
         additionalProperties: false
-        required: [reference, fronts, named, ground_resonance, elastic]
+        required: [reference, fronts, named, ground_resonance, elastic, response]
         properties:
           reference:
             type: object
@@ -723,6 +723,46 @@ properties:
               popsize: {type: integer, minimum: 2, maximum: 100}
               refine: {type: integer, minimum: 0, maximum: 20}
               passes: {type: integer, minimum: 0, maximum: 10}
+              polish: {type: boolean}
+          response:   # rotorabs.studies.beyond_response_design (names: its OBJECTIVES, CONSTRAINTS)
+            type: object
+            additionalProperties: false
+            required: [bounds, objective, constraints, n_psi, seed, restarts, tol, popsize, refine, maxiter, polish]
+            properties:
+              bounds:
+                type: object
+                additionalProperties: false
+                required: [a, zeta_a, alpha_m, alpha_f]
+                properties:
+                  a: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/position"}}
+                  zeta_a: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/damping"}}
+                  alpha_m: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/positive_fraction"}}
+                  alpha_f: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/positive"}}
+              objective:
+                type: object
+                additionalProperties: false
+                required: [name, sense]
+                properties:
+                  name: {enum: [hub_load_index, absorber_stroke, elastic_lag_damping_ratio, elastic_min_damping_ratio, stiffness_ratio]}
+                  sense: {enum: [maximise, minimise]}
+              constraints:
+                type: object
+                propertyNames: {enum: [hub_load_index, absorber_stroke, elastic_lag_damping_ratio, elastic_min_damping_ratio,
+                                       stiffness_ratio, alpha_m]}
+                additionalProperties:
+                  type: object
+                  additionalProperties: false
+                  minProperties: 1
+                  properties:
+                    lower: {type: number}
+                    upper: {type: number}
+              n_psi: {type: integer, minimum: 8, maximum: 720}
+              seed: {type: integer, minimum: 0}
+              restarts: {type: integer, minimum: 0, maximum: 100}
+              tol: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+              popsize: {type: integer, minimum: 2, maximum: 100}
+              refine: {type: integer, minimum: 0, maximum: 20}
+              maxiter: {type: integer, minimum: 1, maximum: 1000}
               polish: {type: boolean}
           ground_resonance:   # rotorabs.studies.beyond_ground_resonance_design (names: its OBJECTIVES, CONSTRAINTS)
             type: object
@@ -881,6 +921,10 @@ properties:
             allOf:
               - $ref: "#/$defs/figure_list"
               - items: {enum: [beyond-vibration-tradeoff]}
+          beyond_response_design:
+            allOf:
+              - $ref: "#/$defs/figure_list"
+              - items: {enum: [beyond-response-design]}
           beyond_design:
             allOf:
               - $ref: "#/$defs/figure_list"

@@ -10,7 +10,8 @@ from __future__ import annotations
 STUDIES = ("s2", "s3", "s4", "s5", "sd", "se", "s6", "s7")
 """The study modules, one per thesis study (S5 gathers s5_modes and s5_response; SD is Appendix D)."""
 BEYOND = ("beyond_hammond", "beyond_failures", "beyond_articulated", "beyond_spinup", "beyond_design",
-          "beyond_ground_resonance_design", "beyond_elastic_design", "beyond_vibration", "beyond_harvesting")
+          "beyond_ground_resonance_design", "beyond_elastic_design", "beyond_response_design", "beyond_vibration",
+          "beyond_harvesting")
 """The studies beyond the thesis (its Section 7.2 questions; results/beyond/)."""
 
 

@@ -27,6 +27,8 @@ of S5 (thesis Section 5.8.1). The lag damping is that of the blade structure wit
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import pandas as pd
 import xarray as xr
@@ -39,8 +41,8 @@ from rotorabs.studies import s5_modes
 from rotorabs.studies import s5_response as s5
 from rotorabs.studies.s5_modes import STATIC_OFFSET
 
-__all__ = ["STATIONS", "ZETA_A", "ALPHA_M", "N_ALPHA_F", "REQUIRED_DAMPING", "tuning_grid", "hub_load_index",
-           "pareto_front", "vibration_sweep", "findings"]
+__all__ = ["FlightCase", "flight_case", "absorber_stroke", "STATIONS", "ZETA_A", "ALPHA_M", "N_ALPHA_F",
+           "REQUIRED_DAMPING", "tuning_grid", "hub_load_index", "pareto_front", "vibration_sweep", "findings"]
 
 STATIONS = (0.3, 0.5, 0.7)
 """Default absorber stations a / R (the S5 grid)."""
@@ -85,6 +87,64 @@ def pareto_front(damping, load):
     return ~np.any(better_eq & strict, axis=1).reshape(np.shape(damping))
 
 
+@dataclass(frozen=True)
+class FlightCase:
+    """The S5 rotor at its baseline trim (controls and flight state held for every absorber, as in S5).
+
+    ``setup``: :class:`rotorabs.studies.s5_response.RotorSetup`; ``controls`` and ``flight`` from the trim
+    dataset (:func:`rotorabs.studies.s5_response.trim_state`); ``psi``: azimuths (rad) of the response and
+    loads; ``r``: the blade root station (/R), where the hub loads are summed; ``radius``: R in ft (the
+    moment weight of :func:`hub_load_index`); ``n_harmonics``: harmonics of the harmonic balance.
+    """
+
+    setup: s5.RotorSetup
+    controls: object
+    flight: object
+    psi: np.ndarray
+    r: np.ndarray
+    radius: float
+    n_harmonics: int
+
+    def response(self, a=None, zeta_a=None, alpha_m=0.0, alpha_f=1.0) -> dict:
+        """Aeroelastic response and hub loads (:func:`rotorabs.studies.s5_response.response_case`) of the blade
+        with the absorber at ``a`` (/R), ``zeta_a``, ``alpha_m`` (absorber / blade mass) and ``alpha_f``
+        (absorber rotating frequency / ``nu_lag``); the baseline blade for ``alpha_m = 0``. One
+        harmonic-balance solve (about 65 ms)."""
+        setup, d = self.setup, self.setup.data
+        if alpha_m:
+            system = absorber.blade_with_absorber(d.section, setup.n_elements, a, zeta_a, alpha_m, alpha_f,
+                                                  setup.nu_lag, static_offset=STATIC_OFFSET, collective=d.collective,
+                                                  precone=d.precone)
+            rot = setup.build(system, alpha_m)
+        else:
+            rot = setup.baseline
+        return s5.response_case(setup, rot, self.controls, self.flight, self.n_harmonics, self.psi, self.r)
+
+    def hub_load_index(self, out) -> float:
+        """:func:`hub_load_index` (lbf) of a :meth:`response`."""
+        return float(hub_load_index(out["hub"][1, :3], out["hub"][1, 3:], self.radius))
+
+
+def absorber_stroke(out) -> float:
+    """Largest excursion ``max |x| / R`` of the absorber about its static offset over the azimuths of a
+    :meth:`FlightCase.response` (the travel the device needs on either side; nondimensional)."""
+    return float(np.abs(out["absorber"]).max())
+
+
+def flight_case(trim, rotor="bo105", n_elements=6, n_modes=8, n_harmonics=5, n_psi=72) -> FlightCase:
+    """:class:`FlightCase` of ``rotor`` at the baseline trim of ``trim`` (a
+    :func:`rotorabs.studies.s5_response.bo105_baseline_trim` dataset), ``n_psi`` azimuths (a multiple of the
+    number of blades)."""
+    setup = s5.RotorSetup(rotor, n_elements, n_modes)
+    if n_psi % setup.params.n_blades:
+        raise ValueError("n_psi must be a multiple of the number of blades")
+    controls, alpha_s, mu_inf, induced = s5.trim_state(trim)
+    d = setup.data
+    return FlightCase(setup, controls, setup.baseline.flight(mu_inf, alpha_s, induced),
+                      2.0 * np.pi * np.arange(n_psi) / n_psi, np.array([float(d.section.x[0])]),
+                      d.radius if setup.rotor.parameters["radius"].units == "ft" else d.radius / FOOT, int(n_harmonics))
+
+
 def vibration_sweep(alpha_f=None, a=STATIONS, zeta_a=ZETA_A, alpha_m=ALPHA_M, *, trim, n_alpha_f=N_ALPHA_F,
                     n_elements=6, n_modes=8, n_harmonics=5, n_psi=72, rotor="bo105"):
     """Hub loads and lag damping of the BO-105-type blade with the absorber over ``alpha_f x a``.
@@ -96,7 +156,8 @@ def vibration_sweep(alpha_f=None, a=STATIONS, zeta_a=ZETA_A, alpha_m=ALPHA_M, *,
 
     Variables: ``hub_forces`` (lbf) over ``(alpha_f, a, harmonic, force)``, ``hub_moments``
     (ft lbf) over ``(alpha_f, a, harmonic, moment)`` (``harmonic`` 0: steady, 4: 4/rev amplitude),
-    ``hub_load_index`` (lbf, :func:`hub_load_index`), ``lag_damping_ratio``, ``lag_frequency``,
+    ``hub_load_index`` (lbf, :func:`hub_load_index`), ``absorber_stroke`` (/R, :func:`absorber_stroke`),
+    ``lag_damping_ratio``, ``lag_frequency``,
     ``absorber_frequency`` (/rev), ``on_front`` (1 on the trade-off front) over ``(alpha_f, a)``;
     the baseline blade's ``baseline_hub_forces``, ``baseline_hub_moments``,
     ``baseline_hub_load_index``, ``baseline_lag_damping_ratio``; ``nu_lag`` (/rev), ``radius`` (ft).
@@ -105,22 +166,16 @@ def vibration_sweep(alpha_f=None, a=STATIONS, zeta_a=ZETA_A, alpha_m=ALPHA_M, *,
     zeta_a, alpha_m = float(zeta_a), float(alpha_m)
     if not alpha_m > 0.0:
         raise ValueError("alpha_m must be positive (the baseline blade is in the dataset already)")
-    setup = s5.RotorSetup(rotor, n_elements, n_modes)
-    d = setup.data
+    case = flight_case(trim, rotor, n_elements, n_modes, n_harmonics, n_psi)
+    setup = case.setup
     af = tuning_grid(setup.nu_lag, n_alpha_f) if alpha_f is None else np.atleast_1d(np.asarray(alpha_f, float))
     a_ = np.atleast_1d(np.asarray(a, dtype=float))
     nb = setup.params.n_blades
-    if n_psi % nb:
-        raise ValueError("n_psi must be a multiple of the number of blades")
-    controls, alpha_s, mu_inf, induced = s5.trim_state(trim)
-    flight = setup.baseline.flight(mu_inf, alpha_s, induced)
-    psi = 2.0 * np.pi * np.arange(n_psi) / n_psi
-    r = np.array([float(d.section.x[0])])  # the hub loads need the root only
-    radius = d.radius if setup.rotor.parameters["radius"].units == "ft" else d.radius / FOOT
+    radius = case.radius
 
-    base = s5.response_case(setup, setup.baseline, controls, flight, n_harmonics, psi, r)["hub"]  # (2, 6)
+    base = case.response()["hub"]  # (2, 6)
     hub = np.empty((len(af), len(a_), 2, 6))
-    residual = np.empty((len(af), len(a_)))
+    residual, stroke = np.empty((len(af), len(a_))), np.empty((len(af), len(a_)))
     shape = (len(af), len(a_))
     damping, f_lag, f_abs = np.empty(shape), np.empty(shape), np.empty(shape)
     for i, fi in enumerate(af):
@@ -130,12 +185,10 @@ def vibration_sweep(alpha_f=None, a=STATIONS, zeta_a=ZETA_A, alpha_m=ALPHA_M, *,
         f_abs[i] = md["absorber_frequency"].values[:, 0, 0]
         for j, aj in enumerate(a_):
             with failures.case("vibration sweep", alpha_f=fi, a=aj, zeta_a=zeta_a, alpha_m=alpha_m):
-                system = absorber.blade_with_absorber(d.section, n_elements, aj, zeta_a, alpha_m, fi, setup.nu_lag,
-                                                      static_offset=STATIC_OFFSET, collective=d.collective,
-                                                      precone=d.precone)
-                out = s5.response_case(setup, setup.build(system, alpha_m), controls, flight, n_harmonics, psi, r)
+                out = case.response(aj, zeta_a, alpha_m, fi)
             hub[i, j] = out["hub"]  # steady and 4/rev amplitudes, lbf and ft lbf
             residual[i, j] = out["hb_residual"]
+            stroke[i, j] = absorber_stroke(out)
     index = hub_load_index(hub[:, :, 1, :3], hub[:, :, 1, 3:], radius)
     base_index = hub_load_index(base[1, :3], base[1, 3:], radius)
     base_damping = float(modes.analyse(setup.system(0.0)).take("lag")[1][0])
@@ -147,6 +200,8 @@ def vibration_sweep(alpha_f=None, a=STATIONS, zeta_a=ZETA_A, alpha_m=ALPHA_M, *,
         "hub_moments": variable(hub[..., 3:], D + ("harmonic", "moment"), "ft lbf",
                                 f"hub moments with the absorber ({what}): steady value and N_b/rev amplitude"),
         "hub_load_index": variable(index, D, "lbf", "N_b/rev hub load index sqrt(|F|^2 + |M|^2 / R^2)"),
+        "absorber_stroke": variable(stroke, D, "1", "largest absorber excursion |x| / R about its static offset "
+                                    "over a revolution"),
         "lag_damping_ratio": variable(damping, D, "1", "lag mode damping ratio with the absorber (in vacuo)"),
         "lag_frequency": variable(f_lag, D, "1", "lag mode frequency with the absorber, per rev"),
         "absorber_frequency": variable(f_abs, D, "1", "absorber mode frequency, per rev"),

@@ -7,6 +7,7 @@ BEYOND_DATA = {"hammond": "results/beyond/hammond_stability.nc",
                "design_problems": "results/beyond/absorber_design_problems.nc",
                "ground_resonance_design": "results/beyond/ground_resonance_design.nc",
                "elastic_design": "results/beyond/elastic_design.nc",
+               "response_design": "results/beyond/response_design.nc",
                "failures": "results/beyond/failed_absorber_stability.nc",
                "spread": "results/beyond/absorber_spread.nc",
                "articulated_map": "results/beyond/articulated_absorber_map.nc",
@@ -20,6 +21,7 @@ BEYOND_FIGURE_DATA = {
     "beyond_design": {"design": BEYOND_DATA["design"], "fronts": BEYOND_DATA["design_fronts"]},
     "beyond_ground_resonance_design": {"ground_resonance": BEYOND_DATA["ground_resonance_design"]},
     "beyond_elastic_design": {"elastic_design": BEYOND_DATA["elastic_design"]},
+    "beyond_response_design": {"response_design": BEYOND_DATA["response_design"]},
     "beyond_failures": {"failures": BEYOND_DATA["failures"], "spread": BEYOND_DATA["spread"]},
     "beyond_articulated": {"map": BEYOND_DATA["articulated_map"],
                            "minimum_mass": BEYOND_DATA["articulated_minimum_mass"]},
@@ -53,6 +55,12 @@ BEYOND_TABLES = [
                  "Beyond the thesis: the absorber that maximises the lag damping of the elastic BO-105-type blade (S5, "
                  "6 elements) under absorber mass limits, against the best Table 5-3 elastic case of no more mass",
                  BEYOND_DATA["elastic_design"], "rotorabs.studies.beyond_elastic_design.findings", ds="elastic_design"),
+    report_table("beyond-response-design-findings", "beyond_response_design_findings",
+                 "Beyond the thesis: the absorber that minimises the 4/rev hub loads of the elastic BO-105-type blade "
+                 "in forward flight (S5 aeroelastic response at the baseline trim, mu = 0.35) with enough lag damping "
+                 "and a stroke within the static offset, against the best Table 5-3 case meeting the same limits",
+                 BEYOND_DATA["response_design"], "rotorabs.studies.beyond_response_design.findings",
+                 ds="response_design"),
     report_table("beyond-failures-findings", "beyond_failures_findings",
                  "Beyond the thesis: the AFDD rotor with one failed absorber (which failures bring ground resonance "
                  "back, by how much, where; the 1/rev imbalance) and with a manufacturing spread of the absorbers",
@@ -81,10 +89,35 @@ BEYOND_TABLES = [
 ]
 BEYOND_SOLVER = solver("rotorabs.studies.beyond_hammond", "rotorabs.studies.beyond_design",
                        "rotorabs.studies.beyond_ground_resonance_design", "rotorabs.studies.beyond_elastic_design",
+                       "rotorabs.studies.beyond_response_design",
                        "rotorabs.studies.beyond_failures",
                        "rotorabs.studies.beyond_articulated", "rotorabs.studies.beyond_vibration",
                        "rotorabs.studies.beyond_spinup",
                        "rotorabs.studies.beyond_harvesting")
+
+
+rule beyond_response_design:
+    """The S5 absorber with the least 4/rev hub loads in forward flight under lag-damping and stroke limits."""
+    input:
+        trim=S5R_DATA["bo105_trim"],
+        rotor=ROTORS["bo105"],
+    output:
+        BEYOND_DATA["response_design"],
+    params:
+        function="rotorabs.studies.beyond_response_design.response_design",
+        kwargs=plain(BEYOND["design"]["response"]),
+        title="Beyond the thesis: absorber design on the S5 aeroelastic response, the least 4/rev hub loads in "
+              "forward flight with enough lag damping and a bounded stroke (BO-105-type blade)",
+        solver=solver("rotorabs.studies.beyond_response_design"),
+    log:
+        "results/logs/beyond_response_design.log",
+    benchmark:
+        "results/benchmarks/beyond_response_design.tsv"
+    priority: BEFORE_FIGURES
+    conda:
+        ENV
+    script:
+        "../scripts/compute_dataset.py"
 
 
 rule beyond_hammond_stability:
@@ -410,6 +443,7 @@ rule beyond_tables:
         design_problems=BEYOND_DATA["design_problems"],
         ground_resonance_design=BEYOND_DATA["ground_resonance_design"],
         elastic_design=BEYOND_DATA["elastic_design"],
+        response_design=BEYOND_DATA["response_design"],
         failures=BEYOND_DATA["failures"],
         spread=BEYOND_DATA["spread"],
         articulated_map=BEYOND_DATA["articulated_map"],

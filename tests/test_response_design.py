@@ -1,0 +1,122 @@
+"""Absorber design on the S5 aeroelastic response (rotorabs.studies.beyond_response_design).
+
+Expected values come from the plain S5 studies (the absorber sweep at alpha_f = 1 through its own absorber
+set-up and spanwise force summation, s5_modes.lag_damping), from the dataset's thesis cases filtered by hand,
+or from the limits themselves; none is copied from the optimiser's output.
+"""
+
+import copy
+from pathlib import Path
+
+import numpy as np
+import pytest
+from drawing import drawn
+
+from rotorabs import config as C
+from rotorabs.datasets import check_conventions
+from rotorabs.studies import beyond_response_design as rd
+from rotorabs.studies import beyond_vibration as bv
+from rotorabs.studies import s5_modes
+from rotorabs.studies import s5_response as s5
+
+REPO = Path(__file__).resolve().parents[1]
+BOUNDS = {"a": (0.3, 0.9), "zeta_a": (0.05, 1.0), "alpha_m": (0.01, 0.05), "alpha_f": (0.8, 1.45)}
+CASES = {"a": [0.5, 0.7], "zeta_a": [0.3], "alpha_m": [0.03, 0.05]}
+
+
+@pytest.fixture(scope="module")
+def bo_trim():
+    return s5.bo105_baseline_trim()
+
+
+@pytest.fixture(scope="module")
+def run(bo_trim):
+    return rd.response_design(bo_trim, bounds=BOUNDS, thesis_cases=CASES, popsize=2, maxiter=3)
+
+
+def test_quantities_at_tuned_cases_equal_the_s5_sweep_and_modes(bo_trim):
+    """alpha_f = 1: hub loads and absorber motion of the S5 absorber sweep, lag damping of s5_modes."""
+    population = {"a": np.array([0.5, 0.7]), "zeta_a": np.array([0.3, 0.5]), "alpha_m": np.array([0.05, 0.03]),
+                  "alpha_f": np.ones(2)}
+    q = rd.quantities(bo_trim)
+    index, stroke = q["hub_load_index"](population), q["absorber_stroke"](population)
+    lag = q["elastic_lag_damping_ratio"](population)
+    radius = float(bv.flight_case(bo_trim).radius)
+    for k in range(2):
+        a, z, m = (float(population[v][k]) for v in ("a", "zeta_a", "alpha_m"))
+        sweep = s5.bo105_absorber_sweep(a=[a], zeta_a=[z], alpha_m=[m], trim=bo_trim).sel(a=a, zeta_a=z, alpha_m=m)
+        expected = bv.hub_load_index(sweep["hub_forces"].sel(harmonic=4).values,
+                                     sweep["hub_moments"].sel(harmonic=4).values, radius)
+        assert index[k] == pytest.approx(float(expected), rel=1e-8)
+        assert stroke[k] == pytest.approx(float(np.abs(sweep["absorber_displacement"]).max()), rel=1e-8)
+        modes, _ = s5_modes.lag_damping("bo105", a, z, m, 1.0, 6)
+        assert lag[k] == pytest.approx(float(modes["lag_damping_ratio"].squeeze()), rel=1e-10)
+
+
+def test_dataset_conventions(run):
+    check_conventions(run)
+    assert run.sizes == {"thesis_case": 4}
+    assert run["hub_load_index"].attrs["units"] == "lbf" and run["absorber_stroke"].attrs["units"] == "1"
+
+
+def test_the_optimum_meets_the_limits_by_the_plain_study_and_is_no_worse_than_the_thesis(run):
+    lag_limit = rd.DEFAULT_CONSTRAINTS["elastic_lag_damping_ratio"]["lower"]
+    stroke_limit = rd.DEFAULT_CONSTRAINTS["absorber_stroke"]["upper"]
+    assert int(run["feasible"]) == 1
+    assert float(run["verified_elastic_lag_damping_ratio"]) >= lag_limit * (1 - 1e-9)
+    assert float(run["verified_absorber_stroke"]) <= stroke_limit * (1 + 1e-9)
+    for name in ("hub_load_index", "absorber_stroke", "elastic_lag_damping_ratio"):
+        assert float(run[name]) == pytest.approx(float(run[f"verified_{name}"]), rel=1e-9)
+    ok = ((run["thesis_elastic_lag_damping_ratio"] >= lag_limit) & (run["thesis_absorber_stroke"] <= stroke_limit)
+          & (run["thesis_alpha_m"] >= BOUNDS["alpha_m"][0]) & (run["thesis_a"] >= BOUNDS["a"][0])).values
+    np.testing.assert_array_equal(run["thesis_feasible"].values.astype(bool), ok)
+    best = float(run["thesis_hub_load_index"].values[ok].min())
+    assert float(run["thesis_best_objective"]) == best
+    assert float(run["verified_hub_load_index"]) <= best  # the thesis cases are among the starts
+    assert float(run["gain"]) == pytest.approx(best - float(run["verified_hub_load_index"]), rel=1e-12)
+
+
+def test_baseline_is_the_blade_without_absorber(bo_trim, run):
+    sweep = s5.bo105_absorber_sweep(a=[0.5], zeta_a=[0.3], alpha_m=[0.0], trim=bo_trim).isel(a=0, zeta_a=0, alpha_m=0)
+    expected = bv.hub_load_index(sweep["hub_forces"].sel(harmonic=4).values,
+                                 sweep["hub_moments"].sel(harmonic=4).values, float(bv.flight_case(bo_trim).radius))
+    assert float(run["baseline_hub_load_index"]) == pytest.approx(float(expected), rel=1e-10)
+
+
+def test_findings_state_the_design_and_the_gain(run):
+    table = rd.findings(run).set_index("id")
+    assert table.loc["beyond.response_design.verified", "value"] == pytest.approx(0.0, abs=1e-9)
+    assert table.loc["beyond.response_design.gain", "value"] == pytest.approx(float(run["gain"]), rel=1e-3)
+    assert str(run["thesis_best_case"].values) in table.loc["beyond.response_design.thesis_best", "note"]
+
+
+@pytest.mark.parametrize("kwargs, name", [({"objective": {"name": "lag_damping", "sense": "maximise"}}, "lag_damping"),
+                                          ({"constraints": {"stroke": {"upper": 0.02}}}, "stroke"),
+                                          ({"constraints": {"alpha_m": {"max": 0.02}}}, "max")])
+def test_unknown_names_are_refused_with_the_allowed_ones(bo_trim, kwargs, name):
+    objective = kwargs.get("objective", {"name": "hub_load_index", "sense": "minimise"})
+    with pytest.raises(ValueError, match=name) as error:
+        rd.response_problem(bo_trim, BOUNDS, objective=objective["name"], sense=objective["sense"],
+                            constraints=kwargs.get("constraints"))
+    assert "allowed" in str(error.value)
+
+
+def test_the_configuration_schema_refuses_an_unknown_objective_and_constraint():
+    config = C.load(REPO / "config" / "config.yaml")
+    for path, value in ((("objective", "name"), "lag_damping"), (("constraints", "stroke"), {"upper": 0.02})):
+        bad = copy.deepcopy(config)
+        bad["beyond"]["design"]["response"][path[0]][path[1]] = value
+        with pytest.raises(C.ConfigError, match=path[1] if path[1] == "stroke" else "lag_damping"):
+            C.validate(bad, REPO)
+
+
+def test_the_figure_draws_the_dataset(run):
+    from rotorabs.figures import beyond_response_design as figure
+
+    with drawn(figure, {"response_design": run}, "beyond-response-design") as fig:
+        for ax, name in zip(fig.axes, ("elastic_lag_damping_ratio", "absorber_stroke"), strict=True):
+            star = next(line for line in ax.get_lines() if line.get_label() == "optimum (plain study)")
+            assert star.get_xdata()[0] == pytest.approx(100 * float(run[f"verified_{name}"]))
+            assert star.get_ydata()[0] == pytest.approx(float(run["verified_hub_load_index"]))
+            points = np.vstack([c.get_offsets() for c in ax.collections])
+            assert len(points) == run.sizes["thesis_case"]

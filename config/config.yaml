@@ -257,8 +257,8 @@ beyond:
       rpm: {start: 620.0, stop: 870.0, num: 21}   # the margin's speeds: S3's coalescence window, every 12.5 RPM
       design_rpm: 720.0     # RPM of min_damping_ratio (AFDD nominal speed); the tuning is s3.tuning_rpm
       bounds: {a: [0.2, 0.9], zeta_a: [0.05, 1.0], alpha_m: [0.005, 0.05]}   # a over R - e
-      objective: {name: ground_resonance_margin, sense: maximise}   # names: ground_resonance_margin, min_damping_ratio, failure_margin
-      constraints:          # name -> {lower, upper}: ground_resonance_margin (1/s), min_damping_ratio, failure_margin (1/s), alpha_m
+      objective: {name: ground_resonance_margin, sense: maximise}   # names: ground_resonance_margin, min_damping_ratio, min_damping_ratio_over_rpm, failure_margin
+      constraints:          # name -> {lower, upper}: ground_resonance_margin (1/s), min_damping_ratio, min_damping_ratio_over_rpm, failure_margin (1/s), alpha_m
         min_damping_ratio: {lower: 0.02}
       alpha_m_limits: [0.01, 0.03, 0.05]   # the front (epsilon constraints); the Table 3-5 masses
       failures: [spring_broken, damper_failed, jammed, mass_separated]   # failure_margin: any one absorber failed (Floquet; evaluated at the front and the Table 3-5 cases, about 1.7 ms per design, failure and speed)

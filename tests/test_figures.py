@@ -23,6 +23,7 @@ from rotorabs.studies import (
     beyond_failures,
     beyond_hammond,
     beyond_harvesting,
+    beyond_response_design,
     beyond_spinup,
     beyond_vibration,
     s2,
@@ -189,6 +190,8 @@ def chapters67():
 
 @pytest.fixture(scope="module")
 def beyond(chapter5):
+    trim = s5_response.bo105_baseline_trim()
+    bounds = {"a": (0.3, 0.9), "zeta_a": (0.05, 1.0), "alpha_m": (0.01, 0.05), "alpha_f": (0.8, 1.45)}
     return {"hammond": beyond_hammond.hammond_stability(np.linspace(10.0, 40.0, 31), hill_every=10),
             "load": beyond_harvesting.damping_sweep(np.geomspace(0.1, 1e5, 41), (20.0, 50.0)),
             "flight": beyond_harvesting.flight_power(chapter5["bo105_sweep"]),
@@ -202,8 +205,10 @@ def beyond(chapter5):
                                                           alpha_m=[0.05]),
             "spread": beyond_failures.manufacturing_spread(np.linspace(700.0, 800.0, 3), sigmas=(0.0, 0.1),
                                                            n_samples=4),
-            "vibration": beyond_vibration.vibration_sweep(a=(0.7,), n_alpha_f=3, n_psi=36,
-                                                          trim=s5_response.bo105_baseline_trim()),
+            "vibration": beyond_vibration.vibration_sweep(a=(0.7,), n_alpha_f=3, n_psi=36, trim=trim),
+            "response_design": beyond_response_design.response_design(
+                trim, bounds=bounds, thesis_cases={"a": [0.5, 0.7], "zeta_a": [0.3], "alpha_m": [0.05]}, n_psi=36,
+                popsize=2, maxiter=1),
             "spinup": beyond_spinup.spinup_study(ramp_times=(10.0,), cases=("absorbers",))}
 
 

@@ -43,10 +43,14 @@ def test_the_margin_of_a_population_is_the_plain_s3_study_margin():
         margin = gr.quantities(ROTOR, rpm)["ground_resonance_margin"](population)
         expected = [plain_margin(*(population[v][k] for v in gr.VARIABLES), rpm=rpm) for k in range(4)]
         np.testing.assert_allclose(margin, expected, rtol=1e-10)
-    damping = gr.quantities(ROTOR, RPM, design_rpm=720.0)["min_damping_ratio"](population)
+    vocabulary = gr.quantities(ROTOR, RPM, design_rpm=720.0)
+    damping = vocabulary["min_damping_ratio"](population)
+    over_rpm = vocabulary["min_damping_ratio_over_rpm"](population)
     for k in range(4):
         sweep = s3.rpm_sweep([720.0], *(population[v][k] for v in gr.VARIABLES), rotor=ROTOR)
         assert damping[k] == pytest.approx(float(sweep["damping_ratio"].min()), rel=1e-10)
+        sweep = s3.rpm_sweep(RPM, *(population[v][k] for v in gr.VARIABLES), rotor=ROTOR)
+        assert over_rpm[k] == pytest.approx(float(sweep["damping_ratio"].min()), rel=1e-10)
 
 
 def test_the_failure_margin_is_the_ground_resonance_band_of_the_plain_failure_study():

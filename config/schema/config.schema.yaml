@@ -785,11 +785,12 @@ properties:
                 additionalProperties: false
                 required: [name, sense]
                 properties:
-                  name: {enum: [ground_resonance_margin, min_damping_ratio, failure_margin]}
+                  name: {enum: [ground_resonance_margin, min_damping_ratio, min_damping_ratio_over_rpm, failure_margin]}
                   sense: {enum: [maximise, minimise]}
               constraints:
                 type: object
-                propertyNames: {enum: [ground_resonance_margin, min_damping_ratio, failure_margin, alpha_m]}
+                propertyNames: {enum: [ground_resonance_margin, min_damping_ratio, min_damping_ratio_over_rpm, failure_margin,
+                                       alpha_m]}
                 additionalProperties:
                   type: object
                   additionalProperties: false

@@ -17,6 +17,8 @@ The vocabulary of objectives and constraints (:data:`QUANTITIES`, resolved by
   over the design's RPM grid, as S3's stability table takes it;
 * ``min_damping_ratio`` (1): the smallest fixed-frame modal damping ratio ``-Re s / |s|``
   at ``design_rpm`` (the lag damping at the design point);
+* ``min_damping_ratio_over_rpm`` (1): the same over the design's RPM grid (its minimum over the
+  RPM range);
 * ``failure_margin`` (1/s): the smallest decay rate of the ground-resonance modes (fixed-frame
   frequency below :data:`GROUND_RESONANCE_BAND`) over the design's RPM grid with any one
   absorber failed (:data:`ONE_ABSORBER_FAILURES`): the rotor of dissimilar blades, periodic in
@@ -65,6 +67,7 @@ QUANTITY_ATTRS = {
     "ground_resonance_margin": ("s-1", "smallest modal decay rate -Re(s) Omega over the design rpm grid "
                                        "(negative: unstable)"),
     "min_damping_ratio": ("1", "smallest fixed-frame modal damping ratio at the design rotor speed"),
+    "min_damping_ratio_over_rpm": ("1", "smallest fixed-frame modal damping ratio over the design rpm grid"),
     "failure_margin": ("s-1", "smallest decay rate -Re(s) Omega of the modes below the ground-resonance band "
                               "frequency over the design rpm grid with any one absorber failed (negative: unstable)"),
 }
@@ -116,6 +119,10 @@ def quantities(rotor, rpm, *, design_rpm=720.0, tuning_rpm=750.0, failures=ONE_A
         s, _ = _eigenvalues(values, kept, tuning_rpm, population)
         return (-s.real * omega[:, None]).min(axis=(-2, -1))
 
+    def damping_over_rpm(population):
+        s, _ = _eigenvalues(values, kept, tuning_rpm, population)
+        return (-s.real / np.abs(s)).min(axis=(-2, -1))
+
     def damping(population):
         s, diverged = _eigenvalues(values, np.array([float(design_rpm)]), tuning_rpm, population)
         if diverged.any():
@@ -126,7 +133,8 @@ def quantities(rotor, rpm, *, design_rpm=720.0, tuning_rpm=750.0, failures=ONE_A
         return failure_margins(values, kept, population, failures=failures, tuning_rpm=tuning_rpm,
                                stop_position=stop_position, tol=failure_tol)[0]
 
-    return {"ground_resonance_margin": margin, "min_damping_ratio": damping, "failure_margin": failure_margin}
+    return {"ground_resonance_margin": margin, "min_damping_ratio": damping,
+            "min_damping_ratio_over_rpm": damping_over_rpm, "failure_margin": failure_margin}
 
 
 def failure_margins(rotor, rpm, population, *, failures=ONE_ABSORBER_FAILURES, tuning_rpm=750.0, stop_position=1.0,
@@ -163,15 +171,15 @@ def gr_problem(rotor, rpm, bounds, *, objective="ground_resonance_margin", sense
 
 def plain_quantities(rotor, rpm, designs: pd.DataFrame, *, design_rpm=720.0, tuning_rpm=750.0, label_rpm=500.0,
                      failures=None):
-    """``ground_resonance_margin`` and ``min_damping_ratio`` of each row of ``designs`` (columns
-    :data:`VARIABLES`) by the plain S3 study, :func:`rotorabs.studies.s3.rpm_sweep` (mode tracking and
-    divergence masking included), one design at a time: over ``rpm`` and at ``design_rpm``. With
+    """``ground_resonance_margin``, ``min_damping_ratio`` and ``min_damping_ratio_over_rpm`` of each row of
+    ``designs`` (columns :data:`VARIABLES`) by the plain S3 study, :func:`rotorabs.studies.s3.rpm_sweep` (mode
+    tracking and divergence masking included), one design at a time: over ``rpm`` and at ``design_rpm``. With
     ``failures`` (``{failures, failure_tol, stop_position}`` of :func:`quantities`) also
     ``failure_margin`` by the plain failure study, :func:`rotorabs.studies.beyond_failures.failure_stability`,
     one design at a time over the speeds of ``rpm`` where the tuned absorber has not diverged."""
     rpm = np.asarray(rpm, dtype=float)
     grid = np.union1d(rpm, [float(design_rpm)])
-    out = {"ground_resonance_margin": [], "min_damping_ratio": []}
+    out = {"ground_resonance_margin": [], "min_damping_ratio": [], "min_damping_ratio_over_rpm": []}
     if failures is not None:
         out["failure_margin"] = []
         kept = rpm[~model.absorber_frequency_ratio(s3.parameter_values(rotor), rpm, tuning_rpm)[1]]
@@ -179,6 +187,7 @@ def plain_quantities(rotor, rpm, designs: pd.DataFrame, *, design_rpm=720.0, tun
         sweep = s3.rpm_sweep(grid, *row, tuning_rpm=tuning_rpm, label_rpm=label_rpm, rotor=rotor)
         out["ground_resonance_margin"].append(float(sweep["decay_rate"].sel(rpm=rpm).min()))
         out["min_damping_ratio"].append(float(sweep["damping_ratio"].sel(rpm=float(design_rpm)).min()))
+        out["min_damping_ratio_over_rpm"].append(float(sweep["damping_ratio"].sel(rpm=rpm).min()))
         if failures is not None:
             study = beyond_failures.failure_stability(kept, *row, failures=tuple(failures["failures"]),
                                                       tuning_rpm=tuning_rpm, stop_position=failures["stop_position"],

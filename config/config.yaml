@@ -292,11 +292,11 @@ beyond:
         absorber_stroke: {upper: 0.025}            # within the static offset (2.5 % R): the mass never passes its spring's unloaded length
       n_psi: 72
       seed: 0
-      restarts: 0           # no exploring evolution (65-85 ms per design, one harmonic-balance solve): the Table 5-3
-      tol: 1.0e-3           # cases start one refining run; within 0.4 % of a 16 x costlier run (docs/models/vibration_reduction.md)
-      popsize: 3
+      restarts: 0           # no exploring evolution (15-20 ms per design, one harmonic-balance solve): the Table 5-3
+      tol: 1.0e-4           # cases start one refining run; the same optimum as a run with an exploring evolution at 3 x the
+      popsize: 3            # cost (docs/models/vibration_reduction.md)
       refine: 1
-      maxiter: 15
+      maxiter: 30
       polish: false
   failures:         # the AFDD rotor of Chapter 3 with one failed absorber (thesis 7.2.5 item 3); docs/models/failed_absorbers.md
     stability:      # each failure state over the RPM sweep, for absorber cases of Table 3-5

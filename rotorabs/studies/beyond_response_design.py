@@ -22,10 +22,10 @@ The vocabulary of objectives and constraints (:data:`QUANTITY_ATTRS`, resolved b
   (:func:`rotorabs.studies.beyond_elastic_design.quantities`, one batched eigen-analysis per population);
 * ``alpha_m`` (1), the absorber mass budget, as a constraint (it narrows the bounds).
 
-The response is not batched: each design is one harmonic-balance solve (about 65 ms on the 2-core
-machine), so a population is a loop over its designs, its results kept for the constraints of the
-same population. :func:`response_design` therefore runs no exploring evolution by default: the thesis'
-Table 5-3 cases (``alpha_f = 1``) are evaluated, the best one meeting the limits seeds one refining
+The response is not batched: each design is one harmonic-balance solve (about 15-20 ms on the 2-core
+machine), so a population is a loop over its designs, its results kept per design.
+:func:`response_design` runs no exploring evolution by default: the thesis' Table 5-3 cases
+(``alpha_f = 1``) are evaluated, the best one meeting the limits seeds one refining
 evolution, and the optimum is verified by re-running the plain study at it
 (:func:`rotorabs.studies.beyond_vibration.vibration_sweep`: its own lag-damping analysis by
 :func:`rotorabs.studies.s5_modes.lag_damping`); :func:`findings` states the change against the best
@@ -139,8 +139,8 @@ def _variables(values: dict, dims, prefix: str) -> dict[str, xr.Variable]:
 
 
 def response_design(trim, *, bounds, objective=None, constraints=None, thesis_cases=None, rotor="bo105",
-                    n_elements=6, n_modes=8, n_harmonics=5, n_psi=72, seed=0, restarts=0, tol=1e-2, popsize=3,
-                    refine=1, maxiter=8, polish=False) -> xr.Dataset:
+                    n_elements=6, n_modes=8, n_harmonics=5, n_psi=72, seed=0, restarts=0, tol=1e-4, popsize=3,
+                    refine=1, maxiter=30, polish=False) -> xr.Dataset:
     """The absorber that best meets the response objective, the Table 5-3 cases beside it.
 
     ``trim``: a :func:`rotorabs.studies.s5_response.bo105_baseline_trim` dataset (the flight condition);

@@ -323,9 +323,7 @@ class StripAero:
         g = dL[..., 1:, :] * self.weight[:, None, None]  # (s, p, 2, 6)
         disp = np.stack([self.Nv, self.Nvp, self.Nw, self.Nwp])  # (4, p, n)
         rate = np.stack([self.Nv, self.Nw])
-        dq = np.einsum("rpi,sprk,kpj->sij", rows, g[..., [0, 1, 3, 4]], disp, optimize=True)
-        dqd = np.einsum("rpi,sprk,kpj->sij", rows, g[..., [2, 5]], rate, optimize=True)
-        return Q, dq, dqd
+        return Q, _project(rows, g[..., [0, 1, 3, 4]], disp), _project(rows, g[..., [2, 5]], rate)
 
     def matrices(self, psi, controls, flight):
         """Linear decomposition at ``q = 0``: ``(F_A0, C_A, K_A)`` with shapes ``(n_psi, n)``,
@@ -337,6 +335,18 @@ class StripAero:
         """Rotor thrust coefficient ``C_T`` at each azimuth (all blades at the same state)."""
         L, _, _ = self.section(q, qd, psi, controls, flight, gradient=False)
         return thrust_coefficient(L[..., 2] @ self.weight, self.params)
+
+
+def _project(rows, g, cols):
+    """``sum_{r,p,k} rows[r,p,i] g[s,p,r,k] cols[k,p,j]``, shape ``(s, i, j)``: the Galerkin projection of the
+    section-load gradients ``g`` (azimuth ``s``, point ``p``, load ``r``, state ``k``) onto the test functions
+    ``rows`` and the state shape functions ``cols``, as two matrix products (an einsum of the three operands
+    costs about 20 times more at these sizes)."""
+    s, p, r, k = g.shape
+    n = cols.shape[-1]
+    t = np.matmul(g.transpose(1, 0, 2, 3).reshape(p, s * r, k), cols.transpose(1, 0, 2))  # (p, s r, j)
+    t = t.reshape(p, s, r, n).transpose(1, 2, 0, 3).reshape(s, r * p, n)
+    return np.matmul(rows.reshape(r * p, -1).T, t)
 
 
 def thrust_coefficient(blade_lift, params):

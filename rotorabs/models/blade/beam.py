@@ -297,8 +297,8 @@ def assemble(section, nodes, *, directions=DIRECTIONS, collective=0.0, precone=0
           ("lag", "flap"): (ei_z - ei_y) * sn * c}
     ei[("flap", "lag")] = ei[("lag", "flap")]
 
-    def integral(f, A, B):
-        return np.einsum("...eg,...eg,...egi,...egj->...eij", f, wg, A, B, optimize=True)
+    def integral(f, A, B):  # sum_g f w_g A_gi B_gj per element, as a batched matrix product
+        return np.matmul(np.swapaxes(A * (f * wg)[..., None], -1, -2), B)
 
     mHH = integral(m, H, H)
     tHH = integral(T, dH, dH)
@@ -320,11 +320,12 @@ def assemble(section, nodes, *, directions=DIRECTIONS, collective=0.0, precone=0
 
     n_full = (n_el + 1) * 2 * n_dir
     idx = _element_dofs(n_el, n_dir)
-    scatter = np.zeros((n_el, 4 * n_dir, n_full))
-    scatter[np.arange(n_el)[:, None], np.arange(4 * n_dir)[None, :], idx] = 1.0
 
-    def glob(Ae):
-        return np.einsum("eai,...eab,ebj->...ij", scatter, Ae, scatter, optimize=True)
+    def glob(Ae):  # element matrices added into the global one at their dofs (neighbours share a node)
+        out = np.zeros(Ae.shape[:-3] + (n_full, n_full))
+        for e in range(n_el):
+            out[..., idx[e][:, None], idx[e][None, :]] += Ae[..., e, :, :]
+        return out
 
     M_full, C_full, K_full = glob(Me), glob(Ce), glob(Ke)
 

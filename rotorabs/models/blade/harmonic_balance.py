@@ -136,6 +136,14 @@ def modal_problem(reduced, aero_modal, controls, flight, load=None):
     return _Problem(reduced.M, reduced.C, reduced.K, load, aero_modal, controls, flight)
 
 
+def _galerkin(W, A, B):
+    """``sum_s W[s,h] A[s,i,j] B[s,k]``, shape ``(h, i, k, j)``: the projection of the time-domain Jacobian
+    ``A`` (collocation azimuth ``s``) onto the test functions ``W`` and the basis ``B``, as one matrix product."""
+    n_s, n_h = W.shape
+    X = A[:, :, None, :] * B[:, None, :, None]  # (s, i, k, j)
+    return (W.T @ X.reshape(n_s, -1)).reshape((n_h,) + X.shape[1:])
+
+
 def solve(problem, phi, n_harmonics=5, n_psi=None, initial=None, tol=1e-11, max_iter=30):
     """Harmonic balance with Newton iteration.
 
@@ -168,9 +176,8 @@ def solve(problem, phi, n_harmonics=5, n_psi=None, initial=None, tol=1e-11, max_
         iterations += 1
         R, Kt, Ct = problem.residual(B @ X, dB @ X, ddB @ X, psi)
         G = W.T @ R  # (nh, m)
-        J = (np.einsum("sh,sij,sk->hikj", W, Kt, B, optimize=True)
-             + np.einsum("sh,sij,sk->hikj", W, Ct, dB, optimize=True)
-             + np.einsum("sh,ij,sk->hikj", W, problem.M, ddB, optimize=True))
+        J = (_galerkin(W, Kt, B) + _galerkin(W, Ct, dB)
+             + (W.T @ ddB)[:, None, :, None] * problem.M[None, :, None, :])
         step = np.linalg.solve(J.reshape(nh * m, nh * m), G.ravel()).reshape(nh, m)
         X = X - step
         if np.abs(step).max() < tol:

@@ -85,7 +85,8 @@ and the regressing lag that coalesces with them (3.8-3.9 Hz near 740 RPM), below
 frequencies of the absorbers' own modes (about 18-25 Hz over the design speeds), which a failed damper
 leaves lightly damped without any ground resonance."""
 FAILURE_TOLERANCE = 1e-3
-"""Step-doubling tolerance (1/s) of ``failure_margin``: a tenth of a percent of the 0.1-0.3 1/s margins."""
+"""Step-doubling tolerance (1/s) of ``failure_margin``: 1 % of the smallest margin found with a failed absorber
+(0.10 1/s, a Table 3-5 case), 0.1 % of the front designs' (1.26-1.33 1/s)."""
 DEFAULT_OBJECTIVE = {"name": "ground_resonance_margin", "sense": "maximise"}
 """The objective of :func:`ground_resonance_design` unless given."""
 

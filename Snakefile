@@ -30,8 +30,8 @@ include: "workflow/rules/s7.smk"
 include: "workflow/rules/beyond.smk"
 
 
-STUDY_TARGETS = [*S2_TARGETS, *S3_TARGETS, *S4_TARGETS, *S5_TARGETS, *SE_TARGETS, *S6_TARGETS, *S7_TARGETS,
-                 *BEYOND_TARGETS]
+THESIS_TARGETS = [*S2_TARGETS, *S3_TARGETS, *S4_TARGETS, *S5_TARGETS, *SE_TARGETS, *S6_TARGETS, *S7_TARGETS]
+STUDY_TARGETS = [*THESIS_TARGETS, *BEYOND_TARGETS]
 
 
 include: "workflow/rules/figures.smk"
@@ -65,6 +65,7 @@ include: "workflow/rules/publish.smk"
 
 localrules:
     all,
+    thesis,
     s2_tables,
     s3_tables,
     s4_tables,
@@ -85,6 +86,13 @@ rule all:
         REPORT_TARGETS,
         PUBLISH_TARGETS,
     default_target: True
+
+
+rule thesis:
+    """The thesis studies alone at the stated inputs: their datasets, tables, figure families and the claims scorecard."""
+    input:
+        THESIS_TARGETS,
+        REPORT_TARGETS[1],
 
 
 check_rule_calls(workflow.rules)

@@ -5,7 +5,8 @@ Run as a script from the repository root: ``python benchmarks/bench_workflow.py 
 It copies the repository (the files a fresh clone holds) into a temporary directory and works there
 (the repository's own results/ are not touched), then prints:
 
-- wall time of the full reproduction from an empty results/ (``snakemake --cores 2``) and of a
+- wall time of the full reproduction from an empty results/ (``snakemake --cores 2``), of the thesis
+  studies alone (target ``thesis``, in a second copy: the scope the issue's 60 s was set for) and of a
   no-op rerun, with their ratio (the baseline: nothing to do costs Snakemake's own start-up), and that
   start-up alone (``snakemake -n`` on a one-rule Snakefile), so the workflow's own planning shows;
 - what ``snakemake -n`` plans after the finished checkout is moved to another directory (nothing);
@@ -156,6 +157,9 @@ def main():
         module = moved / EDITED_FAMILY_MODULE
         module.write_text(module.read_text() + "\n# edited\n")
         _, edited_plan = snakemake(moved, "-n", *extra)
+        thesis_checkout = copy_of_repository(Path(tmp) / "thesis" / "rotorabs")
+        thesis_jobs = sum(planned(snakemake(thesis_checkout, "-n", "thesis", *extra)[1]).values())
+        t_thesis, _ = snakemake(thesis_checkout, "-q", "thesis", *extra)
 
     speed_after = reference_seconds()
     bare = interpreter_seconds()
@@ -169,6 +173,8 @@ def main():
     print("| measurement | result | target |")
     print("|---|---|---|")
     print(f"| full reproduction from an empty results/ (--cores 2) | {t_full:.1f} s | <= 60 s |")
+    print(f"| the thesis studies alone (`snakemake --cores 2 thesis`, {thesis_jobs} jobs: no scenario, no studies "
+          f"beyond the thesis, no report) | {t_thesis:.1f} s | |")
     print(f"| no-op rerun (the baseline: Snakemake start-up and planning) | {t_noop:.2f} s | <= 2 s |")
     print(f"| Snakemake's own start-up (`snakemake -n`, one-rule Snakefile, output present) | {t_floor:.2f} s | |")
     print(f"| no-op rerun above that floor (this workflow's planning) | {t_noop - t_floor:.2f} s | |")

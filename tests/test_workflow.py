@@ -318,6 +318,18 @@ def test_second_run_does_nothing(checkout, tmp_path):
     assert planned_jobs(snakemake(checkout, "-n", configfiles=(reordered,))) == {}
 
 
+def test_the_thesis_target_plans_the_thesis_studies_alone(tmp_path):
+    """``snakemake thesis`` from an empty results/: every thesis study's jobs and the scorecard, none of the
+    studies beyond the thesis, the reconciled scenario, the report or the bundle."""
+    plan = planned_jobs(snakemake(copy_of_repository(tmp_path), "-n", "thesis"))
+    full = planned_jobs(snakemake(copy_of_repository(tmp_path / "full"), "-n"))
+    assert plan["scorecard"] == 1 and plan["thesis"] == 1
+    assert not [r for r in plan if r.startswith(("beyond_", "reconciled_", "scenario_")) or r in ("report", "publish")]
+    assert {r for r in full if r.startswith(("s2_", "s3_", "s4_", "s5_", "s6_", "s7_", "sd_", "se_"))} <= set(plan)
+    families = [d.name for d in (REPO / "rotorabs" / "figures").glob("*.py")]
+    assert plan["figures"] == full["figures"] - sum(f.startswith("beyond_") for f in families)
+
+
 def test_a_moved_checkout_plans_nothing(checkout, tmp_path):
     moved = tmp_path / "elsewhere" / "rotorabs"
     shutil.copytree(checkout, moved, symlinks=True)

@@ -159,7 +159,7 @@ def main():
         _, edited_plan = snakemake(moved, "-n", *extra)
         thesis_checkout = copy_of_repository(Path(tmp) / "thesis" / "rotorabs")
         thesis_jobs = sum(planned(snakemake(thesis_checkout, "-n", "thesis", *extra)[1]).values())
-        t_thesis, _ = snakemake(thesis_checkout, "-q", "thesis", *extra)
+        t_thesis, _ = snakemake(thesis_checkout, "thesis", "-q", *extra)  # -q takes a value: after the target
 
     speed_after = reference_seconds()
     bare = interpreter_seconds()

@@ -286,13 +286,13 @@ beyond:
     response:           # S5 aeroelastic response at the BO-105-type baseline trim (mu = 0.35): results/beyond/response_design.nc
                         # (rotorabs.studies.beyond_response_design); docs/models/vibration_reduction.md
       bounds: {a: [0.3, 0.9], zeta_a: [0.05, 1.0], alpha_m: [0.01, 0.05], alpha_f: [0.8, 1.45]}   # alpha_f to about 1/nu_lag (1/rev)
-      objective: {name: hub_load_index, sense: minimise}   # names: hub_load_index (lbf), absorber_stroke (/R), elastic_lag_damping_ratio, elastic_min_damping_ratio, stiffness_ratio
-      constraints:          # name -> {lower, upper}: any of the names above, or alpha_m (the mass budget)
+      objective: {name: hub_load_index, sense: minimise}   # names: hub_load_index (lbf), absorber_stroke (/R), elastic_lag_damping_ratio, elastic_min_damping_ratio
+      constraints:          # name -> {lower, upper}: any of the names above, stiffness_ratio, or alpha_m (the mass budget)
         elastic_lag_damping_ratio: {lower: 0.03}   # beyond_vibration.REQUIRED_DAMPING: the low end of 3-5 % critical (thesis Section 6)
         absorber_stroke: {upper: 0.025}            # within the static offset (2.5 % R): the mass never passes its spring's unloaded length
       n_psi: 72
       seed: 0
-      restarts: 0           # no exploring evolution (15-20 ms per design, one harmonic-balance solve): the Table 5-3
+      restarts: 0           # no exploring evolution (about 10 ms per design, one harmonic-balance solve): the Table 5-3
       tol: 1.0e-4           # cases start one refining run; the same optimum as a run with an exploring evolution at 3 x the
       popsize: 3            # cost (docs/models/vibration_reduction.md)
       refine: 1

@@ -69,6 +69,35 @@ def test_the_failure_margin_is_the_ground_resonance_band_of_the_plain_failure_st
         assert below.any() and np.all(damper["frequency"].values[below] > gr.GROUND_RESONANCE_BAND)
 
 
+def test_the_failure_margin_equals_hill_on_the_band():
+    """Independent of the Floquet code: Hill's method on the multiblade system of the same failed rotors, the
+    least-stable decay rate below the band frequency, at two designs and three speeds (the broken spring's mass on
+    the tip stop, the failed damper: the two failures that cost most)."""
+    from rotorabs.models import ground_resonance as model
+
+    values = s3.parameter_values(ROTOR)
+    rpm = np.array([650.0, 745.0, 860.0])
+    designs = {"a": np.array([0.3, 0.9]), "zeta_a": np.array([0.5, 0.2]), "alpha_m": np.array([0.01, 0.05])}
+    failures = ("spring_broken", "damper_failed")
+    margin, _, _ = gr.failure_margins(values, rpm, designs, failures=failures, tol=1e-6)
+    blades, locked = bf.failure_blades(failures, designs["a"], designs["zeta_a"], designs["alpha_m"], 3)
+    shape = (len(failures), 2, rpm.size, 3)  # failure, design, rpm, blade
+    params = {k: np.broadcast_to(v, shape[:-1]) for k, v in model.rotor_parameters(values, rpm).items()}
+    params.update(a=0.0, zeta_a=0.0, alpha_m=0.0, alpha_f=0.0)  # replaced blade by blade
+    per_blade = {k: np.broadcast_to(b[:, :, None, :], shape) for k, b in blades.items()}
+    per_blade["alpha_f"] = np.broadcast_to(model.absorber_frequency_ratio(values, rpm)[0][:, None], shape)
+    s, _ = model.hill_stability(params, 3, per_blade, np.broadcast_to(locked[:, :, None, :], shape), n_harmonics=6)
+    omega = rpm * np.pi / 30
+    in_band = np.abs(s.imag) * omega[:, None] / (2 * np.pi) < gr.GROUND_RESONANCE_BAND
+    decay = np.where(in_band, -s.real * omega[:, None], np.inf).min(axis=-1)  # (failure, design, rpm)
+    np.testing.assert_allclose(margin, decay.min(axis=(0, 2)), rtol=1e-6, atol=1e-6)
+
+
+def test_failure_states_outside_one_absorber_are_refused():
+    with pytest.raises(ValueError, match="no_absorbers"):
+        gr.quantities(ROTOR, RPM, failures=("spring_broken", "no_absorbers"))
+
+
 def test_a_failure_margin_constraint_is_met():
     """The Floquet quantity as a constraint of the optimiser: a small problem on three speeds."""
     rpm = RPM[::5]

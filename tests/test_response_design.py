@@ -67,8 +67,10 @@ def test_the_optimum_meets_the_limits_by_the_plain_study_and_is_no_worse_than_th
     assert float(run["verified_absorber_stroke"]) <= stroke_limit * (1 + 1e-9)
     for name in ("hub_load_index", "absorber_stroke", "elastic_lag_damping_ratio"):
         assert float(run[name]) == pytest.approx(float(run[f"verified_{name}"]), rel=1e-9)
-    ok = ((run["thesis_elastic_lag_damping_ratio"] >= lag_limit) & (run["thesis_absorber_stroke"] <= stroke_limit)
-          & (run["thesis_alpha_m"] >= BOUNDS["alpha_m"][0]) & (run["thesis_a"] >= BOUNDS["a"][0])).values
+    ok = (run["thesis_elastic_lag_damping_ratio"] >= lag_limit) & (run["thesis_absorber_stroke"] <= stroke_limit)
+    for v, (low, high) in BOUNDS.items():
+        ok &= (run[f"thesis_{v}"] >= low) & (run[f"thesis_{v}"] <= high)
+    ok = ok.values
     np.testing.assert_array_equal(run["thesis_feasible"].values.astype(bool), ok)
     best = float(run["thesis_hub_load_index"].values[ok].min())
     assert float(run["thesis_best_objective"]) == best
@@ -90,7 +92,25 @@ def test_findings_state_the_design_and_the_gain(run):
     assert str(run["thesis_best_case"].values) in table.loc["beyond.response_design.thesis_best", "note"]
 
 
+def test_no_thesis_case_within_the_limits_leaves_the_comparison_empty(bo_trim):
+    """An unreachable lag damping: no thesis case qualifies, the least violating one still seeds the search."""
+    ds = rd.response_design(bo_trim, bounds=BOUNDS, thesis_cases=CASES, popsize=2, maxiter=1,
+                            constraints={"elastic_lag_damping_ratio": {"lower": 0.9}})
+    assert not ds["thesis_feasible"].values.any() and int(ds["feasible"]) == 0
+    assert str(ds["thesis_best_case"].values) == "" and np.isnan(float(ds["gain"]))
+    assert rd.findings(ds).set_index("id").loc["beyond.response_design.thesis_best", "note"] == \
+        "no case meets the limits"
+
+
+def test_no_thesis_case_within_the_bounds_is_refused_without_an_exploring_evolution(bo_trim):
+    with pytest.raises(ValueError, match="restarts"):
+        rd.response_design(bo_trim, bounds={**BOUNDS, "alpha_f": (1.1, 1.4)}, thesis_cases=CASES, popsize=2,
+                           maxiter=1)
+
+
 @pytest.mark.parametrize("kwargs, name", [({"objective": {"name": "lag_damping", "sense": "maximise"}}, "lag_damping"),
+                                          ({"objective": {"name": "stiffness_ratio", "sense": "minimise"}},
+                                           "stiffness_ratio"),
                                           ({"constraints": {"stroke": {"upper": 0.02}}}, "stroke"),
                                           ({"constraints": {"alpha_m": {"max": 0.02}}}, "max")])
 def test_unknown_names_are_refused_with_the_allowed_ones(bo_trim, kwargs, name):

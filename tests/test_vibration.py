@@ -47,6 +47,8 @@ def test_tuned_equals_s5_sweep(bo_trim, small):
                                    ref[name].sel(zeta_a=0.3, alpha_m=0.05).values, rtol=1e-8)
         np.testing.assert_allclose(small[f"baseline_{name}"].values,
                                    ref[name].sel(a=0.5, zeta_a=0.3, alpha_m=0.0).values, rtol=1e-10)
+    stroke = np.abs(ref["absorber_displacement"].sel(zeta_a=0.3, alpha_m=0.05)).max("psi")
+    np.testing.assert_allclose(small["absorber_stroke"].sel(alpha_f=1.0).values, stroke.values, rtol=1e-8)
 
 
 def test_vanishing_absorber_gives_baseline(bo_trim):

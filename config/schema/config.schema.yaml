@@ -743,7 +743,7 @@ properties:
                 additionalProperties: false
                 required: [name, sense]
                 properties:
-                  name: {enum: [hub_load_index, absorber_stroke, elastic_lag_damping_ratio, elastic_min_damping_ratio, stiffness_ratio]}
+                  name: {enum: [hub_load_index, absorber_stroke, elastic_lag_damping_ratio, elastic_min_damping_ratio]}
                   sense: {enum: [maximise, minimise]}
               constraints:
                 type: object

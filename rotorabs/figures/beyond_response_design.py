@@ -49,9 +49,9 @@ def design_figure(ds):
         ax.plot(scale * float(opt), float(ds["verified_hub_load_index"]), "*", color="C3", ms=13,
                 label="optimum (plain study)")
         ax.axhline(float(ds["baseline_hub_load_index"]), color="k", ls="--", lw=1, label="no absorber")
-        for limit in _limit(ds, name):
-            if np.isfinite(limit):
-                ax.axvline(scale * limit, color="0.4", ls=":", lw=1.2, label="limit")
+        limits = [v for v in _limit(ds, name) if np.isfinite(v)]
+        for k, limit in enumerate(limits):  # one legend entry for a two-sided limit
+            ax.axvline(scale * limit, color="0.4", ls=":", lw=1.2, label="_limit" if k else "limit")
     ax_d.set_xlabel("Lag-mode damping, in vacuo (% critical)")
     ax_s.set_xlabel("Absorber stroke max |x| at the flight condition (% R)")
     ax_d.set_ylabel("4/rev hub load index (lbf)")

@@ -85,8 +85,10 @@ and the regressing lag that coalesces with them (3.8-3.9 Hz near 740 RPM), below
 frequencies of the absorbers' own modes (about 18-25 Hz over the design speeds), which a failed damper
 leaves lightly damped without any ground resonance."""
 FAILURE_TOLERANCE = 1e-3
-"""Step-doubling tolerance (1/s) of ``failure_margin``: 1 % of the smallest margin found with a failed absorber
-(0.10 1/s, a Table 3-5 case), 0.1 % of the front designs' (1.26-1.33 1/s)."""
+"""Step-doubling tolerance (1/s) of the Floquet integration behind ``failure_margin``. It bounds the error estimate
+of the least-stable exponent of all modes (with a failed damper the failed absorber's own, above the band), not
+that of the band's least-stable mode, whose error is not estimated; the tests compare the band margin with
+Hill's method. 1 % of the smallest band margin found (0.10 1/s, a Table 3-5 case)."""
 DEFAULT_OBJECTIVE = {"name": "ground_resonance_margin", "sense": "maximise"}
 """The objective of :func:`ground_resonance_design` unless given."""
 
@@ -111,6 +113,10 @@ def quantities(rotor, rpm, *, design_rpm=720.0, tuning_rpm=750.0, failures=ONE_A
     spring puts the mass on the stop at ``stop_position``, from the hinge over ``R - e``). ``rotor``
     as in :func:`rotorabs.studies.s3.rpm_sweep`.
     """
+    unknown = set(failures) - set(ONE_ABSORBER_FAILURES)
+    if unknown:
+        raise ValueError(f"failure states {sorted(unknown)} are not failures of one absorber; allowed: "
+                         f"{', '.join(ONE_ABSORBER_FAILURES)}")
     values = s3.parameter_values(rotor)
     rpm = np.asarray(rpm, dtype=float)
     kept = rpm[~model.absorber_frequency_ratio(values, rpm, tuning_rpm)[1]]

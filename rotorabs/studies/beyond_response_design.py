@@ -22,12 +22,12 @@ The vocabulary of objectives and constraints (:data:`QUANTITY_ATTRS`, resolved b
   (:func:`rotorabs.studies.beyond_elastic_design.quantities`, one batched eigen-analysis per population);
 * ``alpha_m`` (1), the absorber mass budget, as a constraint (it narrows the bounds).
 
-The response is not batched: each design is one harmonic-balance solve (about 15-20 ms on the 2-core
+The response is not batched: each design is one harmonic-balance solve (about 10 ms on the 2-core
 machine), so a population is a loop over its designs, its results kept per design.
 :func:`response_design` runs no exploring evolution by default: the thesis' Table 5-3 cases
-(``alpha_f = 1``) are evaluated, the best one meeting the limits seeds one refining
-evolution, and the optimum is verified by re-running the plain study at it
-(:func:`rotorabs.studies.beyond_vibration.vibration_sweep`: its own lag-damping analysis by
+(``alpha_f = 1``) are evaluated, the best of them (within the limits if any is) seeds one refining
+evolution, and the optimum is recomputed by the plain study at it
+(:func:`rotorabs.studies.beyond_vibration.vibration_sweep`, the same response code; its lag damping by
 :func:`rotorabs.studies.s5_modes.lag_damping`); :func:`findings` states the change against the best
 thesis case under the same limits and against the blade without absorber.
 """
@@ -57,8 +57,8 @@ RESPONSE_ATTRS = {
 }
 QUANTITY_ATTRS = {**RESPONSE_ATTRS, **elastic.QUANTITY_ATTRS}
 """Units and long names of the quantities of :func:`quantities`."""
-OBJECTIVES = tuple(QUANTITY_ATTRS)
-"""Names an objective may take."""
+OBJECTIVES = (*RESPONSE_ATTRS, *elastic.OBJECTIVES)
+"""Names an objective may take (``stiffness_ratio`` is a constraint only, as in the elastic-blade design)."""
 CONSTRAINTS = (*QUANTITY_ATTRS, "alpha_m")
 """Names a constraint may take (``alpha_m``: the absorber mass budget, a bound)."""
 DEFAULT_OBJECTIVE = {"name": "hub_load_index", "sense": "minimise"}
@@ -114,15 +114,19 @@ def response_problem(trim, bounds, *, objective="hub_load_index", sense="minimis
 def _problem(vocabulary, bounds, objective, sense, constraints):
     if sorted(bounds) != sorted(VARIABLES):
         raise ValueError(f"bounds must name each of {VARIABLES} once, not {sorted(bounds)}")
+    if objective not in OBJECTIVES:
+        raise ValueError(f"unknown objective {objective!r}; allowed: {', '.join(OBJECTIVES)}")
     return design.named_problem({v: tuple(bounds[v]) for v in VARIABLES}, vocabulary, objective, sense=sense,
                                 constraints=constraints)
 
 
 def plain_quantities(trim, designs: pd.DataFrame, **model) -> dict:
-    """The quantities of :func:`quantities` at each row of ``designs`` (columns :data:`VARIABLES`) by the plain
-    studies, one design at a time: the response ones by
-    :func:`rotorabs.studies.beyond_vibration.vibration_sweep` at that design, the modal ones by
-    :func:`rotorabs.studies.beyond_elastic_design.plain_quantities` (:func:`rotorabs.studies.s5_modes.lag_damping`)."""
+    """The quantities of :func:`quantities` at each row of ``designs`` (columns :data:`VARIABLES`) recomputed by the
+    plain studies, one design at a time: the response ones by
+    :func:`rotorabs.studies.beyond_vibration.vibration_sweep` at that design (the same harmonic-balance code, outside
+    the optimiser's per-design cache; the independent check of that code at ``alpha_f = 1`` is the S5 absorber
+    sweep, in the tests), the modal ones by :func:`rotorabs.studies.beyond_elastic_design.plain_quantities`
+    (:func:`rotorabs.studies.s5_modes.lag_damping`: its own baseline, tuning and mode labelling)."""
     out = {k: [] for k in RESPONSE_ATTRS}
     for a, zeta_a, alpha_m, alpha_f in designs[list(VARIABLES)].itertuples(index=False):
         ds = vibration.vibration_sweep([alpha_f], [a], zeta_a, alpha_m, trim=trim, **model)
@@ -155,8 +159,9 @@ def response_design(trim, *, bounds, objective=None, constraints=None, thesis_ca
     (:func:`plain_quantities`), ``feasible``; over
     ``thesis_case`` the cases and their quantities (``thesis_*``), ``thesis_feasible``; ``thesis_best_case``
     and ``thesis_best_objective``, the best thesis case meeting the limits (bounds included), ``gain`` the
-    verified objective beyond it (in the objective's sense); ``baseline_hub_load_index`` and
-    ``baseline_absorber_stroke`` (0) of the blade without absorber.
+    verified objective beyond it (in the objective's sense); ``baseline_hub_load_index`` of the blade without
+    absorber. With ``restarts = 0`` at least one thesis case must lie within the bounds (it seeds the refining
+    evolution); if none meets the limits, the least violating one seeds it and ``thesis_best_case`` is empty.
     """
     objective = {**DEFAULT_OBJECTIVE, **(objective or {})}
     if sorted(objective) != ["name", "sense"]:
@@ -167,11 +172,17 @@ def response_design(trim, *, bounds, objective=None, constraints=None, thesis_ca
     vocabulary = quantities(trim, **model)  # one instance: the problem's evaluations share its kept responses
     problem = _problem(vocabulary, bounds, objective["name"], objective["sense"], constraints)
     sense, objective = objective["sense"], objective["name"]
-    grid = {v: np.asarray(c, dtype=float)
-            for v, c in (elastic.TABLE_5_3_ELASTIC if thesis_cases is None else thesis_cases).items()}
+    thesis_cases = elastic.TABLE_5_3_ELASTIC if thesis_cases is None else thesis_cases
+    if sorted(thesis_cases) != ["a", "alpha_m", "zeta_a"]:
+        raise ValueError(f"thesis_cases must name a, zeta_a and alpha_m once each, not {sorted(thesis_cases)}")
+    grid = {v: np.asarray(c, dtype=float) for v, c in thesis_cases.items()}
     mesh = np.meshgrid(*(grid[v] for v in ("a", "zeta_a", "alpha_m")), indexing="ij")
     thesis = {"a": mesh[0].ravel(), "zeta_a": mesh[1].ravel(), "alpha_m": mesh[2].ravel(),
               "alpha_f": np.ones(mesh[0].size)}
+    inside = design.meets(design.Problem(problem.variables, problem.objective), thesis)
+    if restarts == 0 and not inside.any():
+        raise ValueError(f"no thesis case lies within the bounds ({design.limits_text(problem)['bounds']}) to seed "
+                         "the refining evolution: widen the bounds or set restarts >= 1")
     thesis_values = {**thesis, **{k: f(thesis) for k, f in vocabulary.items()}}
     feasible_thesis = design.meets(problem, thesis_values)
     solution = design.solve(problem, seed=seed, restarts=restarts, tol=tol, popsize=popsize, refine=refine,

@@ -109,7 +109,7 @@ class FlightCase:
         """Aeroelastic response and hub loads (:func:`rotorabs.studies.s5_response.response_case`) of the blade
         with the absorber at ``a`` (/R), ``zeta_a``, ``alpha_m`` (absorber / blade mass) and ``alpha_f``
         (absorber rotating frequency / ``nu_lag``); the baseline blade for ``alpha_m = 0``. One
-        harmonic-balance solve (about 15 ms)."""
+        harmonic-balance solve (about 10 ms)."""
         setup, d = self.setup, self.setup.data
         if alpha_m:
             system = absorber.blade_with_absorber(d.section, setup.n_elements, a, zeta_a, alpha_m, alpha_f,
@@ -161,7 +161,7 @@ def vibration_sweep(alpha_f=None, a=STATIONS, zeta_a=ZETA_A, alpha_m=ALPHA_M, *,
     ``absorber_frequency`` (/rev), ``on_front`` (1 on the trade-off front) over ``(alpha_f, a)``;
     the baseline blade's ``baseline_hub_forces``, ``baseline_hub_moments``,
     ``baseline_hub_load_index``, ``baseline_lag_damping_ratio``; ``nu_lag`` (/rev), ``radius`` (ft).
-    About 20 ms per case (21 cases: 0.5 s).
+    About 20 ms per case with its lag-damping analysis (21 cases: 0.5 s).
     """
     zeta_a, alpha_m = float(zeta_a), float(alpha_m)
     if not alpha_m > 0.0:

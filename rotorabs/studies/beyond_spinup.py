@@ -339,8 +339,11 @@ def simulate(model: aa.AbsorberRotor, ramp: Ramp, stops: Stops = Stops(), initia
         cache = {}
         events = [_stop_event(tables, i, stops.limit, cache) for i in range(nb)] if np.isfinite(stops.limit) else None
         inside = t_eval[(t_eval >= t0) & (t_eval < t1)]
+        def jacobian(t, state, tables=tables):  # the linear part; LSODA's Newton iteration converges with it
+            return tables.at(t)[0]
+
         sol = solve_ivp(rhs, (t0, t1), y, method="LSODA", t_eval=np.append(inside, t1), rtol=rtol,
-                        atol=rtol * scale, events=events)
+                        atol=rtol * scale, events=events, jac=jacobian)
         if not sol.success:
             raise RuntimeError(f"integration failed: {sol.message}")
         times.append(sol.t[:-1])

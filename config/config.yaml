@@ -298,6 +298,17 @@ beyond:
       refine: 1
       maxiter: 30
       polish: false
+    response_front:     # the front of lag damping vs the 4/rev hub loads, all four variables free (bounds and n_psi of
+                        # response): results/beyond/response_design_front.nc; docs/models/vibration_reduction.md
+      hub_load_limits: [142.5, 144.0, 146.0]   # lbf, ascending, where the front bends (least: 141.3, response; no absorber: 169.4)
+      constraints:
+        absorber_stroke: {upper: 0.025}   # as in response
+      seed: 0
+      tol: 1.0e-3
+      popsize: 3
+      refine: 1
+      maxiter: 10
+      passes: 0
   failures:         # the AFDD rotor of Chapter 3 with one failed absorber (thesis 7.2.5 item 3); docs/models/failed_absorbers.md
     stability:      # each failure state over the RPM sweep, for absorber cases of Table 3-5
       rpm: {start: 200.0, stop: 1000.0, num: 41}   # 20 RPM steps

@@ -123,6 +123,7 @@ beyond:
     ground_resonance: {rpm: {start: 620.0, stop: 870.0, num: 3}, alpha_m_limits: [0.05]}
     elastic: {alpha_m_limits: [0.03], n_elements: 4}
     response: {n_psi: 36, popsize: 2, maxiter: 1}
+    response_front: {hub_load_limits: [150.0, 170.0], popsize: 2, maxiter: 1}
   failures:
     stability: {rpm: {start: 600.0, stop: 900.0, num: 7}, a: [0.7], zeta_a: [0.3], alpha_m: [0.05]}
     spread: {rpm: {start: 700.0, stop: 800.0, num: 3}, sigmas: [0.0, 0.1], n_samples: 4}

@@ -86,7 +86,8 @@ BEYOND_FAMILIES = {"beyond_hammond": ["beyond-hammond-stability"],
 BEYOND_DATASETS = {"beyond_hammond": ["hammond"], "beyond_articulated": ["map", "minimum_mass"],
                    "beyond_design": ["design", "fronts"], "beyond_failures": ["failures", "spread"],
                    "beyond_harvesting": ["load", "flight"], "beyond_vibration": ["vibration"],
-                   "beyond_spinup": ["spinup"], "beyond_response_design": ["response_design"]}
+                   "beyond_spinup": ["spinup"],
+                   "beyond_response_design": ["response_design", "response_front"]}
 
 
 def _module(family):
@@ -209,6 +210,10 @@ def beyond(chapter5):
             "response_design": beyond_response_design.response_design(
                 trim, bounds=bounds, thesis_cases={"a": [0.5, 0.7], "zeta_a": [0.3], "alpha_m": [0.05]}, n_psi=36,
                 popsize=2, maxiter=1),
+            "response_front": beyond_response_design.response_front(
+                trim, bounds=bounds, hub_load_limits=[150.0, 170.0], thesis_cases={"a": [0.7], "zeta_a": [0.3],
+                                                                                   "alpha_m": [0.05]},
+                n_psi=36, popsize=2, maxiter=1),
             "spinup": beyond_spinup.spinup_study(ramp_times=(10.0,), cases=("absorbers",))}
 
 

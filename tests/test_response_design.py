@@ -53,6 +53,45 @@ def test_quantities_at_tuned_cases_equal_the_s5_sweep_and_modes(bo_trim):
         assert lag[k] == pytest.approx(float(modes["lag_damping_ratio"].squeeze()), rel=1e-10)
 
 
+@pytest.fixture(scope="module")
+def front(bo_trim):
+    return rd.response_front(bo_trim, bounds=BOUNDS, hub_load_limits=[150.0, 170.0], thesis_cases=CASES, popsize=2,
+                             maxiter=2)
+
+
+def test_the_front_meets_its_limits_and_its_thesis_cases_are_filtered_by_hand(front):
+    check_conventions(front)
+    stroke_limit = rd.DEFAULT_CONSTRAINTS["absorber_stroke"]["upper"]
+    feasible = front["feasible"].values.astype(bool)
+    assert feasible.all()
+    assert np.all(front["verified_hub_load_index"].values <= front["hub_load_limit"].values * (1 + 1e-9))
+    assert np.all(front["verified_absorber_stroke"].values <= stroke_limit * (1 + 1e-9))
+    np.testing.assert_allclose(front["elastic_lag_damping_ratio"], front["verified_elastic_lag_damping_ratio"],
+                               rtol=1e-9)
+    assert np.all(np.diff(front["elastic_lag_damping_ratio"].values) >= 0)  # a looser limit never does worse
+    damping, load = front["thesis_elastic_lag_damping_ratio"].values, front["thesis_hub_load_index"].values
+    ok = front["thesis_absorber_stroke"].values <= stroke_limit
+    dominated = [any(ok[j] and damping[j] >= damping[i] and load[j] <= load[i] and
+                     (damping[j] > damping[i] or load[j] < load[i]) for j in range(len(ok))) for i in range(len(ok))]
+    np.testing.assert_array_equal(front["thesis_on_front"].values.astype(bool), ok & ~np.array(dominated))
+    for limit in front["hub_load_limit"].values:
+        within = ok & (load <= limit)
+        best = float(front["thesis_best_elastic_lag_damping_ratio"].sel(hub_load_limit=limit))
+        assert best == (damping[within].max() if within.any() else best)
+        assert within.any() or np.isnan(best)
+    table = rd.front_findings(front).set_index("id")
+    assert table.loc["beyond.response_front.hub_load_170.optimum", "value"] == pytest.approx(
+        float(front["verified_elastic_lag_damping_ratio"].sel(hub_load_limit=170.0)), rel=1e-3)
+
+
+@pytest.mark.parametrize("kwargs, message", [({"hub_load_limits": [170.0, 150.0]}, "ascend"),
+                                             ({"hub_load_limits": [150.0], "constraints": {
+                                                 "hub_load_index": {"upper": 160.0}}}, "swept limit")])
+def test_the_front_refuses_a_descending_sweep_and_a_hub_load_constraint(bo_trim, kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        rd.response_front(bo_trim, bounds=BOUNDS, thesis_cases=CASES, **kwargs)
+
+
 def test_dataset_conventions(run):
     check_conventions(run)
     assert run.sizes == {"thesis_case": 4}
@@ -130,10 +169,13 @@ def test_the_configuration_schema_refuses_an_unknown_objective_and_constraint():
             C.validate(bad, REPO)
 
 
-def test_the_figure_draws_the_dataset(run):
+def test_the_figure_draws_the_dataset(run, front):
     from rotorabs.figures import beyond_response_design as figure
 
-    with drawn(figure, {"response_design": run}, "beyond-response-design") as fig:
+    with drawn(figure, {"response_design": run, "response_front": front}, "beyond-response-design") as fig:
+        line = next(ln for ln in fig.axes[0].get_lines() if ln.get_label().startswith("front"))
+        np.testing.assert_allclose(line.get_xdata(), 100 * front["verified_elastic_lag_damping_ratio"].values)
+        np.testing.assert_allclose(line.get_ydata(), front["verified_hub_load_index"].values)
         for ax, name in zip(fig.axes, ("elastic_lag_damping_ratio", "absorber_stroke"), strict=True):
             star = next(line for line in ax.get_lines() if line.get_label() == "optimum (plain study)")
             assert star.get_xdata()[0] == pytest.approx(100 * float(run[f"verified_{name}"]))

@@ -612,7 +612,7 @@ properties:
       design:
         type: object
         additionalProperties: false
-        required: [reference, fronts, named, ground_resonance, elastic, response]
+        required: [reference, fronts, named, ground_resonance, elastic, response, response_front]
         properties:
           reference:
             type: object
@@ -764,6 +764,29 @@ properties:
               refine: {type: integer, minimum: 0, maximum: 20}
               maxiter: {type: integer, minimum: 1, maximum: 1000}
               polish: {type: boolean}
+          response_front:   # rotorabs.studies.beyond_response_design.response_front (bounds, n_psi: response)
+            type: object
+            additionalProperties: false
+            required: [hub_load_limits, constraints, seed, tol, popsize, refine, maxiter, passes]
+            properties:
+              hub_load_limits: {type: array, minItems: 1, items: {$ref: "#/$defs/positive"}}
+              constraints:
+                type: object
+                propertyNames: {enum: [absorber_stroke, elastic_lag_damping_ratio, elastic_min_damping_ratio,
+                                       stiffness_ratio, alpha_m]}
+                additionalProperties:
+                  type: object
+                  additionalProperties: false
+                  minProperties: 1
+                  properties:
+                    lower: {type: number}
+                    upper: {type: number}
+              seed: {type: integer, minimum: 0}
+              tol: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+              popsize: {type: integer, minimum: 2, maximum: 100}
+              refine: {type: integer, minimum: 0, maximum: 20}
+              maxiter: {type: integer, minimum: 1, maximum: 1000}
+              passes: {type: integer, minimum: 0, maximum: 10}
           ground_resonance:   # rotorabs.studies.beyond_ground_resonance_design (names: its OBJECTIVES, CONSTRAINTS)
             type: object
             additionalProperties: false

@@ -1,9 +1,11 @@
 """Beyond the thesis (its Sections 7.2.2 and 7.2.4), figure ``beyond-response-design``: the absorber designed on the S5
 aeroelastic response in forward flight (the 4/rev hub loads, the absorber's stroke and the lag damping).
 
-Drawn from ``datasets["response_design"]``, the :func:`rotorabs.studies.beyond_response_design.response_design`
-dataset (the BO-105-type blade at its baseline trim, mu = 0.35): hub load index in lbf, absorber stroke
-``max |x| / R`` drawn in percent of R, lag damping ratio as a fraction drawn in percent of critical.
+Drawn from ``datasets = {"response_design", "response_front"}``: the
+:func:`rotorabs.studies.beyond_response_design.response_design` dataset (the BO-105-type blade at its baseline
+trim, mu = 0.35) and the :func:`rotorabs.studies.beyond_response_design.response_front` front of lag damping
+against the hub loads: hub load index in lbf, absorber stroke ``max |x| / R`` drawn in percent of R, lag damping
+ratio as a fraction drawn in percent of critical.
 """
 
 from __future__ import annotations
@@ -17,7 +19,8 @@ FIGURES = {
     "beyond-response-design": {
         "title": "Absorber design on the S5 aeroelastic response (BO-105-type blade at its trim, mu = 0.35): the 4/rev "
                  "hub load index against the lag damping and against the absorber stroke, the Table 5-3 cases, the "
-                 "optimum under the limits and the blade without absorber"},
+                 "optimum under the limits, the front of the most lag damping within each hub load limit (every "
+                 "variable free) and the blade without absorber"},
 }
 """Figure id -> spec (not thesis figures)."""
 
@@ -32,10 +35,16 @@ def _limit(ds, name):
     return np.nan, np.nan
 
 
-def design_figure(ds):
+def design_figure(ds, front):
     """(a) hub load index (lbf) vs lag damping (% critical), (b) vs absorber stroke (% R): Table 5-3 cases (filled:
-    within the limits), the optimum (plain study, star), the blade without absorber (dashed), the limits (dotted)."""
+    within the limits), the optimum (plain study, star), the front's designs (plain study, line; in (a) the front,
+    in (b) their strokes), the blade without absorber (dashed), the limits (dotted)."""
     fig, (ax_d, ax_s) = plt.subplots(1, 2, figsize=(8.0, 4.4), sharey=True)
+    feasible_front = front["feasible"].values.astype(bool)
+    for ax, name in ((ax_d, "elastic_lag_damping_ratio"), (ax_s, "absorber_stroke")):
+        ax.plot(100 * front[f"verified_{name}"].values[feasible_front],
+                front["verified_hub_load_index"].values[feasible_front], "s-", color="C2", ms=4, lw=1.2,
+                label="front: most lag damping per hub load limit")
     feasible = ds["thesis_feasible"].values.astype(bool)
     load = ds["thesis_hub_load_index"].values
     for ax, x, opt, name, scale in ((ax_d, ds["thesis_elastic_lag_damping_ratio"].values,
@@ -65,6 +74,6 @@ def design_figure(ds):
 
 
 def draw(datasets: dict, number: str):
-    """Figure ``number`` of :data:`FIGURES` from ``{"response_design"}``."""
+    """Figure ``number`` of :data:`FIGURES` from ``{"response_design", "response_front"}``."""
     figure_spec(FIGURES, number, __name__)
-    return design_figure(datasets["response_design"])
+    return design_figure(datasets["response_design"], datasets["response_front"])

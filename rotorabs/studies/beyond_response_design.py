@@ -46,7 +46,8 @@ from rotorabs.studies import beyond_vibration as vibration
 from rotorabs.studies.grid import labelled_coordinate
 
 __all__ = ["VARIABLES", "QUANTITY_ATTRS", "OBJECTIVES", "CONSTRAINTS", "DEFAULT_OBJECTIVE", "DEFAULT_CONSTRAINTS",
-           "quantities", "response_problem", "plain_quantities", "response_design", "findings"]
+           "quantities", "response_problem", "plain_quantities", "response_design", "response_front", "findings",
+           "front_findings"]
 
 VARIABLES = elastic.VARIABLES
 """The design variables ``a, zeta_a, alpha_m, alpha_f`` (those of the elastic-blade design)."""
@@ -142,6 +143,26 @@ def _variables(values: dict, dims, prefix: str) -> dict[str, xr.Variable]:
             for k, attrs in {**elastic.VARIABLE_ATTRS, **QUANTITY_ATTRS}.items() if k in values}
 
 
+def _thesis_designs(thesis_cases, problem, restarts):
+    """The thesis cases (``{a, zeta_a, alpha_m}`` lists, default Table 5-3, their product at ``alpha_f = 1``) as a
+    population, and their labels; with ``restarts = 0`` one of them must lie within ``problem``'s bounds (it seeds
+    the refining evolution)."""
+    thesis_cases = elastic.TABLE_5_3_ELASTIC if thesis_cases is None else thesis_cases
+    if sorted(thesis_cases) != ["a", "alpha_m", "zeta_a"]:
+        raise ValueError(f"thesis_cases must name a, zeta_a and alpha_m once each, not {sorted(thesis_cases)}")
+    grid = {v: np.asarray(c, dtype=float) for v, c in thesis_cases.items()}
+    mesh = np.meshgrid(*(grid[v] for v in ("a", "zeta_a", "alpha_m")), indexing="ij")
+    thesis = {"a": mesh[0].ravel(), "zeta_a": mesh[1].ravel(), "alpha_m": mesh[2].ravel(),
+              "alpha_f": np.ones(mesh[0].size)}
+    inside = design.meets(design.Problem(problem.variables, problem.objective), thesis)
+    if restarts == 0 and not inside.any():
+        raise ValueError(f"no thesis case lies within the bounds ({design.limits_text(problem)['bounds']}) to seed "
+                         "the refining evolution: widen the bounds or set restarts >= 1")
+    labels = [f"a{a:g}_zeta{z:g}_alpha_m{m:g}" for a, z, m in zip(thesis["a"], thesis["zeta_a"], thesis["alpha_m"],
+                                                                  strict=True)]
+    return thesis, labels
+
+
 def response_design(trim, *, bounds, objective=None, constraints=None, thesis_cases=None, rotor="bo105",
                     n_elements=6, n_modes=8, n_harmonics=5, n_psi=72, seed=0, restarts=0, tol=1e-4, popsize=3,
                     refine=1, maxiter=30, polish=False) -> xr.Dataset:
@@ -172,17 +193,7 @@ def response_design(trim, *, bounds, objective=None, constraints=None, thesis_ca
     vocabulary = quantities(trim, **model)  # one instance: the problem's evaluations share its kept responses
     problem = _problem(vocabulary, bounds, objective["name"], objective["sense"], constraints)
     sense, objective = objective["sense"], objective["name"]
-    thesis_cases = elastic.TABLE_5_3_ELASTIC if thesis_cases is None else thesis_cases
-    if sorted(thesis_cases) != ["a", "alpha_m", "zeta_a"]:
-        raise ValueError(f"thesis_cases must name a, zeta_a and alpha_m once each, not {sorted(thesis_cases)}")
-    grid = {v: np.asarray(c, dtype=float) for v, c in thesis_cases.items()}
-    mesh = np.meshgrid(*(grid[v] for v in ("a", "zeta_a", "alpha_m")), indexing="ij")
-    thesis = {"a": mesh[0].ravel(), "zeta_a": mesh[1].ravel(), "alpha_m": mesh[2].ravel(),
-              "alpha_f": np.ones(mesh[0].size)}
-    inside = design.meets(design.Problem(problem.variables, problem.objective), thesis)
-    if restarts == 0 and not inside.any():
-        raise ValueError(f"no thesis case lies within the bounds ({design.limits_text(problem)['bounds']}) to seed "
-                         "the refining evolution: widen the bounds or set restarts >= 1")
+    thesis, labels = _thesis_designs(thesis_cases, problem, restarts)
     thesis_values = {**thesis, **{k: f(thesis) for k, f in vocabulary.items()}}
     feasible_thesis = design.meets(problem, thesis_values)
     solution = design.solve(problem, seed=seed, restarts=restarts, tol=tol, popsize=popsize, refine=refine,
@@ -193,8 +204,6 @@ def response_design(trim, *, bounds, objective=None, constraints=None, thesis_ca
     best, has_best, best_objective = design.best_within_limits(problem, thesis_values[objective], feasible_thesis)
     sign = 1.0 if problem.maximise else -1.0
     case = vibration.flight_case(trim, **model)
-    labels = [f"a{a:g}_zeta{z:g}_alpha_m{m:g}" for a, z, m in zip(thesis["a"], thesis["zeta_a"], thesis["alpha_m"],
-                                                                  strict=True)]
     units, name = QUANTITY_ATTRS[objective]
     flags = {"flag_values": np.array([0, 1], dtype="i1"), "flag_meanings": "infeasible feasible"}
     cases = ("thesis_case",)
@@ -227,6 +236,82 @@ def response_design(trim, *, bounds, objective=None, constraints=None, thesis_ca
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
+def response_front(trim, *, bounds, hub_load_limits, constraints=None, thesis_cases=None, rotor="bo105",
+                   n_elements=6, n_modes=8, n_harmonics=5, n_psi=72, seed=0, tol=1e-3, popsize=3, refine=1,
+                   maxiter=15, passes=0, polish=False) -> xr.Dataset:
+    """The trade-off front of lag damping against the 4/rev hub loads, every absorber variable free.
+
+    The largest ``elastic_lag_damping_ratio`` with ``hub_load_index`` at most each of the ascending
+    ``hub_load_limits`` (lbf; epsilon constraints, :func:`rotorabs.design.epsilon_sweep`, tightest first, each
+    point continuing from the tighter ones' optima; no exploring evolution, the thesis cases among the starts) and
+    ``constraints`` (default: the stroke limit of :data:`DEFAULT_CONSTRAINTS`); ``bounds``, ``thesis_cases``, the
+    model arguments and the optimiser's as in :func:`response_design` (``passes`` as in the sweep).
+
+    Variables over ``hub_load_limit``: the front's design, its quantities and ``feasible``, ``verified_*``
+    recomputed by the plain studies (:func:`plain_quantities`); over ``thesis_case`` the cases and their
+    quantities (``thesis_*``) and ``thesis_on_front``, the cases no other case beats in both lag damping and hub
+    loads among those meeting ``constraints``; over ``hub_load_limit`` also ``thesis_best_case`` and
+    ``thesis_best_elastic_lag_damping_ratio``, the thesis case of most lag damping within each limit;
+    ``baseline_hub_load_index``.
+    """
+    limits = np.asarray(hub_load_limits, dtype=float)
+    if limits.ndim != 1 or not limits.size or np.any(np.diff(limits) <= 0):
+        raise ValueError(f"hub_load_limits must ascend strictly, not {hub_load_limits}")
+    constraints = {k: v for k, v in DEFAULT_CONSTRAINTS.items() if k == "absorber_stroke"} if constraints is None \
+        else constraints
+    if "hub_load_index" in constraints:
+        raise ValueError("hub_load_index is the front's swept limit (hub_load_limits), not a constraint here")
+    model = {"rotor": rotor, "n_elements": n_elements, "n_modes": n_modes, "n_harmonics": n_harmonics,
+             "n_psi": n_psi}
+    vocabulary = quantities(trim, **model)
+    base = _problem(vocabulary, bounds, "elastic_lag_damping_ratio", "maximise", constraints)
+    problem = _problem(vocabulary, bounds, "elastic_lag_damping_ratio", "maximise",
+                       {**constraints, "hub_load_index": {"upper": float(limits[-1])}})
+    thesis, labels = _thesis_designs(thesis_cases, problem, 0)
+    thesis_values = {**thesis, **{k: f(thesis) for k, f in vocabulary.items()}}
+    swept = design.epsilon_sweep(problem, {"hub_load_index": limits}, seed=seed, restarts=0, tol=tol,
+                                 popsize=popsize, refine=refine, maxiter=maxiter, passes=passes, polish=polish,
+                                 starts=thesis)
+    front = {v: swept[v] for v in VARIABLES}
+    at_front = {**front, **{k: f(front) for k, f in vocabulary.items()}}
+    verified = plain_quantities(trim, pd.DataFrame(front), **model)
+    within = design.meets(base, thesis_values)
+    best, has_best, best_damping = design.best_within_limits(base, thesis_values["elastic_lag_damping_ratio"], within,
+                                                             thesis_values["hub_load_index"], limits)
+    points = np.column_stack([thesis_values["elastic_lag_damping_ratio"], thesis_values["hub_load_index"]])
+    on_front = np.zeros(within.size, dtype=bool)
+    on_front[within] = design.nondominated(points[within], [True, False])
+    case = vibration.flight_case(trim, **model)
+    dims, cases = ("hub_load_limit",), ("thesis_case",)
+    flags = {"flag_values": np.array([0, 1], dtype="i1"), "flag_meanings": "infeasible feasible"}
+    data = {
+        **_variables(at_front, dims, ""),
+        **_variables(verified, dims, "verified_"),
+        "feasible": variable(swept["feasible"].astype("i1"), dims, "1", "the front design meets every limit", **flags),
+        **_variables(thesis_values, cases, "thesis_"),
+        "thesis_on_front": variable(on_front.astype("i1"), cases, "1", "no other Table 5-3 case meeting the "
+                                    "constraints has both more lag damping and lower hub loads",
+                                    flag_values=np.array([0, 1], dtype="i1"), flag_meanings="dominated non_dominated"),
+        "thesis_best_case": variable(np.where(has_best, np.array(labels)[best], ""), dims, "1",
+                                     "Table 5-3 case of the most lag damping with hub loads within the limit, meeting "
+                                     "the constraints (empty: none)"),
+        "thesis_best_elastic_lag_damping_ratio": variable(best_damping, dims, "1", "lag damping of that case"),
+        "baseline_hub_load_index": variable(case.hub_load_index(case.response()), (), "lbf",
+                                            "N_b/rev hub load index of the blade without absorber"),
+    }
+    coords = {"hub_load_limit": variable(limits, dims, "lbf", "upper limit of the N_b/rev hub load index"),
+              "thesis_case": labelled_coordinate("thesis_case", labels, "Table 5-3 absorber case (a, zeta_a, "
+                                                 "alpha_m; alpha_f = 1)")}
+    attrs = {"rotor": case.setup.name, "objective": "elastic_lag_damping_ratio", "sense": "maximise",
+             **design.limits_text(base),
+             "flight_condition": "baseline propulsive trim of the trim dataset (controls and orientation held)",
+             "optimiser_seed": seed, "optimiser_tol": tol,
+             "optimiser_options": f"popsize={popsize}, refine={refine}, maxiter={maxiter}, passes={passes}, "
+                                  f"polish={polish}",
+             "optimiser_evaluations": int(swept["evaluations"].sum())}
+    return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
 def findings(ds: xr.Dataset) -> pd.DataFrame:
     """The response design results as statements with numbers: columns ``id, statement, value, unit, note``."""
     objective, units = ds.attrs["objective"], ds[ds.attrs["objective"]].attrs["units"]
@@ -255,6 +340,33 @@ def findings(ds: xr.Dataset) -> pd.DataFrame:
         ("beyond.response_design.baseline", "4/rev hub load index of the blade without absorber", base, "lbf",
          f"the optimum's {100 * (float(ds['verified_hub_load_index']) / base - 1):+.1f} %"),
     ]
+    frame = pd.DataFrame(rows, columns=["id", "statement", "value", "unit", "note"])
+    frame["value"] = [significant(v) if isinstance(v, float) else v for v in frame["value"]]  # 4 digits, as printed
+    return frame
+
+
+def front_findings(ds: xr.Dataset) -> pd.DataFrame:
+    """The trade-off front of :func:`response_front` as statements with numbers, one row group per hub load limit:
+    columns ``id, statement, value, unit, note``."""
+    base = float(ds["baseline_hub_load_index"])
+    rows = [("beyond.response_front.problem", "objective and constraints", "maximise elastic_lag_damping_ratio", "",
+             f"hub_load_index at most each limit; constraints: {ds.attrs['constraints']}; "
+             f"bounds: {ds.attrs['bounds']}; blade without absorber {base:.4g} lbf; "
+             f"{int(ds['thesis_on_front'].sum())} Table 5-3 cases on their own front")]
+    for limit in ds["hub_load_limit"].values:
+        point, key = ds.sel(hub_load_limit=limit), f"hub_load_{limit:g}"
+        best = str(point["thesis_best_case"].values)
+        text = ", ".join(f"{v} = {float(point[v]):.4f}" for v in VARIABLES)
+        rows += [
+            (f"beyond.response_front.{key}.optimum", f"most lag damping with the 4/rev hub load index <= {limit:g} lbf",
+             float(point["verified_elastic_lag_damping_ratio"]), "1",
+             f"{text}; hub load index {float(point['verified_hub_load_index']):.4g} lbf "
+             f"({100 * (float(point['verified_hub_load_index']) / base - 1):+.1f} % vs no absorber), stroke "
+             f"{float(point['verified_absorber_stroke']):.4g} R; meets the limits: "
+             f"{'yes' if int(point['feasible']) else 'no'}"),
+            (f"beyond.response_front.{key}.thesis_best", f"most lag damping of a Table 5-3 case within {limit:g} lbf",
+             float(point["thesis_best_elastic_lag_damping_ratio"]), "1", best or "no case meets the limits"),
+        ]
     frame = pd.DataFrame(rows, columns=["id", "statement", "value", "unit", "note"])
     frame["value"] = [significant(v) if isinstance(v, float) else v for v in frame["value"]]  # 4 digits, as printed
     return frame

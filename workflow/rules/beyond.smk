@@ -8,6 +8,7 @@ BEYOND_DATA = {"hammond": "results/beyond/hammond_stability.nc",
                "ground_resonance_design": "results/beyond/ground_resonance_design.nc",
                "elastic_design": "results/beyond/elastic_design.nc",
                "response_design": "results/beyond/response_design.nc",
+               "response_front": "results/beyond/response_design_front.nc",
                "failures": "results/beyond/failed_absorber_stability.nc",
                "spread": "results/beyond/absorber_spread.nc",
                "articulated_map": "results/beyond/articulated_absorber_map.nc",
@@ -21,7 +22,8 @@ BEYOND_FIGURE_DATA = {
     "beyond_design": {"design": BEYOND_DATA["design"], "fronts": BEYOND_DATA["design_fronts"]},
     "beyond_ground_resonance_design": {"ground_resonance": BEYOND_DATA["ground_resonance_design"]},
     "beyond_elastic_design": {"elastic_design": BEYOND_DATA["elastic_design"]},
-    "beyond_response_design": {"response_design": BEYOND_DATA["response_design"]},
+    "beyond_response_design": {"response_design": BEYOND_DATA["response_design"],
+                               "response_front": BEYOND_DATA["response_front"]},
     "beyond_failures": {"failures": BEYOND_DATA["failures"], "spread": BEYOND_DATA["spread"]},
     "beyond_articulated": {"map": BEYOND_DATA["articulated_map"],
                            "minimum_mass": BEYOND_DATA["articulated_minimum_mass"]},
@@ -61,6 +63,12 @@ BEYOND_TABLES = [
                  "and a stroke within the static offset, against the best Table 5-3 case meeting the same limits",
                  BEYOND_DATA["response_design"], "rotorabs.studies.beyond_response_design.findings",
                  ds="response_design"),
+    report_table("beyond-response-front-findings", "beyond_response_front_findings",
+                 "Beyond the thesis: the front of lag damping against the 4/rev hub loads of the elastic BO-105-type "
+                 "blade in forward flight, every absorber variable free (the most lag damping within each hub load "
+                 "limit, stroke within the static offset), against the best Table 5-3 case within the same limits",
+                 BEYOND_DATA["response_front"], "rotorabs.studies.beyond_response_design.front_findings",
+                 ds="response_front"),
     report_table("beyond-failures-findings", "beyond_failures_findings",
                  "Beyond the thesis: the AFDD rotor with one failed absorber (which failures bring ground resonance "
                  "back, by how much, where; the 1/rev imbalance) and with a manufacturing spread of the absorbers",
@@ -113,6 +121,31 @@ rule beyond_response_design:
         "results/logs/beyond_response_design.log",
     benchmark:
         "results/benchmarks/beyond_response_design.tsv"
+    priority: BEFORE_FIGURES
+    conda:
+        ENV
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule beyond_response_front:
+    """The S5 front of lag damping against the 4/rev hub loads in forward flight, every absorber variable free."""
+    input:
+        trim=S5R_DATA["bo105_trim"],
+        rotor=ROTORS["bo105"],
+    output:
+        BEYOND_DATA["response_front"],
+    params:
+        function="rotorabs.studies.beyond_response_design.response_front",
+        kwargs=plain({**BEYOND["design"]["response_front"],
+                      **{k: BEYOND["design"]["response"][k] for k in ("bounds", "n_psi")}}),
+        title="Beyond the thesis: the front of lag damping against the 4/rev hub loads on the S5 aeroelastic "
+              "response, every absorber variable free (BO-105-type blade)",
+        solver=solver("rotorabs.studies.beyond_response_design"),
+    log:
+        "results/logs/beyond_response_front.log",
+    benchmark:
+        "results/benchmarks/beyond_response_front.tsv"
     priority: BEFORE_FIGURES
     conda:
         ENV
@@ -444,6 +477,7 @@ rule beyond_tables:
         ground_resonance_design=BEYOND_DATA["ground_resonance_design"],
         elastic_design=BEYOND_DATA["elastic_design"],
         response_design=BEYOND_DATA["response_design"],
+        response_front=BEYOND_DATA["response_front"],
         failures=BEYOND_DATA["failures"],
         spread=BEYOND_DATA["spread"],
         articulated_map=BEYOND_DATA["articulated_map"],

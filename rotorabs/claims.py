@@ -71,6 +71,18 @@ def significant(x: float) -> float:
     return float(np.format_float_positional(x, precision=4, unique=False, fractional=False, trim="-"))
 
 
+FINDINGS_COLUMNS = ["id", "statement", "value", "unit", "note"]
+"""The columns of a findings table of the studies beyond the thesis."""
+
+
+def findings_frame(rows, columns=FINDINGS_COLUMNS) -> pd.DataFrame:
+    """A findings table from rows of ``columns`` (default ``id, statement, value, unit, note``; one of them
+    ``value``), float values rounded by :func:`significant` (4 digits, as printed; the datasets keep full precision)."""
+    frame = pd.DataFrame(rows, columns=list(columns))
+    frame["value"] = [significant(v) if isinstance(v, float) else v for v in frame["value"]]
+    return frame
+
+
 def study_table(rows: list[dict], thesis_claims: pd.DataFrame, study: str) -> pd.DataFrame:
     """Every claim of ``study``: the computed rows, and ``not covered`` rows for the rest.
 

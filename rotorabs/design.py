@@ -35,7 +35,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 from scipy.optimize import Bounds, NonlinearConstraint, differential_evolution, minimize
 
-__all__ = ["Constraint", "Problem", "Solution", "named_problem", "solve", "nondominated", "epsilon_sweep"]
+__all__ = ["Constraint", "Problem", "Solution", "named_problem", "solve", "meets", "best_within_limits", "limits_text",
+           "front_rows", "nondominated", "epsilon_sweep"]
 
 Population = Mapping[str, np.ndarray]
 """Design variables by name, each an array of shape ``(n_pop,)``."""
@@ -348,6 +349,31 @@ def limits_text(problem: Problem) -> dict[str, str]:
     return {"constraints": "; ".join(f"{c.name} in [{c.lower:g}, {c.upper:g}]" for c in problem.constraints)
             or "none",
             "bounds": "; ".join(f"{v} in [{lo:g}, {hi:g}]" for v, (lo, hi) in problem.variables.items())}
+
+
+def front_rows(key: str, point, objective: str, units: str, *, within: str, plain: str, study: str,
+               thesis_case: str, thesis_table: str) -> list[tuple]:
+    """The findings rows of one point of a design front: the optimum by the plain study, the optimiser's value
+    minus it, the best thesis case within the same limits and the gain over it, as ``(id, statement, value, unit,
+    note)`` with ids ``<key>.optimum``, ``.verified``, ``.thesis_best``, ``.gain``.
+
+    ``point``: the front's dataset at that point (``objective``, ``verified_<objective>``, ``feasible``,
+    ``thesis_best_case``, ``thesis_best_objective``, ``gain``); ``within``: the limit as text (``"with alpha_m <=
+    0.01"``); ``plain``: the optimum's note (design and plain study); ``study``: the plain study's name (``"plain S3
+    study"``); ``thesis_case``, ``thesis_table``: how the thesis case and its table are named (``"Table 3-5 case"``,
+    ``"Table 3-5"``).
+    """
+    verified = float(point[f"verified_{objective}"])
+    best = str(point["thesis_best_case"].values)
+    return [
+        (f"{key}.optimum", f"best {objective} {within}", verified, units,
+         f"{plain}; meets the limits: {'yes' if int(point['feasible']) else 'no'}"),
+        (f"{key}.verified", f"optimiser's value minus the {study}'s", float(point[objective]) - verified, units, ""),
+        (f"{key}.thesis_best", f"best {thesis_case} {within}", float(point["thesis_best_objective"]), units,
+         best or "no case meets the constraints"),
+        (f"{key}.gain", f"optimum minus best {thesis_table} case (in the objective's sense)", float(point["gain"]),
+         units, f"ratio {verified / float(point['thesis_best_objective']):.4f}" if best else ""),
+    ]
 
 
 def nondominated(values, maximise) -> np.ndarray:

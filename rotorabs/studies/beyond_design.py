@@ -36,7 +36,7 @@ import xarray as xr
 from scipy.stats import qmc
 
 from rotorabs import design, linear
-from rotorabs.claims import significant
+from rotorabs.claims import findings_frame
 from rotorabs.datasets import variable
 from rotorabs.models import rigid_blade_radial as model
 from rotorabs.studies import s2
@@ -324,9 +324,7 @@ def named_design_findings(ds: xr.Dataset) -> pd.DataFrame:
             (f"beyond.design.{label}.gain", "optimum beyond the best thesis design meeting the same limits",
              float(p["gain"]), "1", str(p["thesis_best_case"].values) or "no thesis design meets the limits"),
         ]
-    frame = pd.DataFrame(rows, columns=["id", "statement", "value", "unit", "note"])
-    frame["value"] = [significant(v) if isinstance(v, float) else v for v in frame["value"]]
-    return frame
+    return findings_frame(rows)
 
 
 PERFORMANCE = (*VARIABLES, "min_damping_ratio", "absorber_stroke_per_lag_degree")
@@ -461,6 +459,4 @@ def findings(reference: xr.Dataset, fronts: xr.Dataset, rtol: float = 1e-6) -> p
          int((dominated > rtol).sum()), "1",
          f"of {dominated.size}; smallest gain {float(dominated.min()):.4f}, largest {float(dominated.max()):.4f}"),
     ]
-    frame = pd.DataFrame(rows, columns=["id", "statement", "value", "unit", "note"])
-    frame["value"] = [significant(v) if isinstance(v, float) else v for v in frame["value"]]  # 4 digits, as printed
-    return frame
+    return findings_frame(rows)

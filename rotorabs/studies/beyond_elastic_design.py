@@ -44,7 +44,7 @@ import pandas as pd
 import xarray as xr
 
 from rotorabs import design, rotors
-from rotorabs.claims import significant
+from rotorabs.claims import findings_frame
 from rotorabs.datasets import variable
 from rotorabs.models.blade import absorber, modes
 from rotorabs.studies import s5_modes
@@ -280,23 +280,10 @@ def findings(ds: xr.Dataset) -> pd.DataFrame:
     for limit in ds["alpha_m_limit"].values:
         point, key = ds.sel(alpha_m_limit=limit), f"alpha_m_{limit:g}"
         design_text = ", ".join(f"{v} = {float(point[v]):.4f}" for v in VARIABLES)
-        best = str(point["thesis_best_case"].values)
-        rows += [
-            (f"beyond.elastic_design.{key}.optimum", f"best {objective} with alpha_m <= {limit:g}",
-             float(point[f"verified_{objective}"]), units,
-             f"{design_text}; plain S5 study (s5_modes.lag_damping); lag "
-             f"{float(point['verified_elastic_lag_damping_ratio']):.4f}, smaller of lag and absorber "
-             f"{float(point['verified_elastic_min_damping_ratio']):.4f}; meets the "
-             f"limits: {'yes' if int(point['feasible']) else 'no'}"),
-            (f"beyond.elastic_design.{key}.verified", "optimiser's value minus the plain S5 study's",
-             float(point[objective]) - float(point[f"verified_{objective}"]), units, ""),
-            (f"beyond.elastic_design.{key}.thesis_best", f"best Table 5-3 elastic case with alpha_m <= {limit:g}",
-             float(point["thesis_best_objective"]), units, best or "no case meets the constraints"),
-            (f"beyond.elastic_design.{key}.gain", "optimum minus best Table 5-3 case (in the objective's sense)",
-             float(point["gain"]), units,
-             f"ratio {float(point[f'verified_{objective}']) / float(point['thesis_best_objective']):.4f}"
-             if best else ""),
-        ]
-    frame = pd.DataFrame(rows, columns=["id", "statement", "value", "unit", "note"])
-    frame["value"] = [significant(v) if isinstance(v, float) else v for v in frame["value"]]  # 4 digits, as printed
-    return frame
+        rows += design.front_rows(
+            f"beyond.elastic_design.{key}", point, objective, units, within=f"with alpha_m <= {limit:g}",
+            plain=f"{design_text}; plain S5 study (s5_modes.lag_damping); lag "
+                  f"{float(point['verified_elastic_lag_damping_ratio']):.4f}, smaller of lag and absorber "
+                  f"{float(point['verified_elastic_min_damping_ratio']):.4f}",
+            study="plain S5 study", thesis_case="Table 5-3 elastic case", thesis_table="Table 5-3")
+    return findings_frame(rows)

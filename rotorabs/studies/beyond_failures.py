@@ -59,7 +59,7 @@ import xarray as xr
 from scipy.stats import norm
 
 from rotorabs import rotors
-from rotorabs.claims import significant
+from rotorabs.claims import findings_frame
 from rotorabs.datasets import variable
 from rotorabs.models import ground_resonance as model
 from rotorabs.studies.beyond_hammond import unstable_ranges as growth_ranges
@@ -559,6 +559,4 @@ def findings(failed: xr.Dataset, spread: xr.Dataset | None = None, nominal_rpm=7
                      f"{float(spread['divergence_rpm'].isel(spread=i).min()):.0f} RPM, "
                      f"{int(near_divergence.isel(spread=i).sum())} samples worst within 20 RPM below their "
                      "divergence speed"))
-    frame = pd.DataFrame(rows, columns=["id", "failure", "finding", "value", "unit", "note"])
-    frame["value"] = [significant(v) if isinstance(v, float) else v for v in frame["value"]]  # 4 digits, as printed
-    return frame
+    return findings_frame(rows, ["id", "failure", "finding", "value", "unit", "note"])

@@ -48,7 +48,7 @@ import pandas as pd
 import xarray as xr
 
 from rotorabs import design, linear
-from rotorabs.claims import significant
+from rotorabs.claims import findings_frame
 from rotorabs.datasets import variable
 from rotorabs.models import ground_resonance as model
 from rotorabs.studies import beyond_failures, s3
@@ -321,20 +321,10 @@ def findings(ds: xr.Dataset) -> pd.DataFrame:
     for limit in ds["alpha_m_limit"].values:
         point, key = ds.sel(alpha_m_limit=limit), f"alpha_m_{limit:g}"
         design_text = ", ".join(f"{v} = {float(point[v]):.4f}" for v in VARIABLES)
-        best = str(point["thesis_best_case"].values)
         rows += [
-            (f"beyond.gr_design.{key}.optimum", f"best {objective} with alpha_m <= {limit:g}",
-             float(point[f"verified_{objective}"]), units,
-             f"{design_text}; plain S3 study (s3.rpm_sweep); meets the limits: "
-             f"{'yes' if int(point['feasible']) else 'no'}"),
-            (f"beyond.gr_design.{key}.verified", "optimiser's value minus the plain S3 study's",
-             float(point[objective]) - float(point[f"verified_{objective}"]), units, ""),
-            (f"beyond.gr_design.{key}.thesis_best", f"best Table 3-5 case with alpha_m <= {limit:g}",
-             float(point["thesis_best_objective"]), units, best or "no case meets the constraints"),
-            (f"beyond.gr_design.{key}.gain", "optimum minus best Table 3-5 case (in the objective's sense)",
-             float(point["gain"]), units,
-             f"ratio {float(point[f'verified_{objective}']) / float(point['thesis_best_objective']):.4f}"
-             if best else ""),
+            *design.front_rows(f"beyond.gr_design.{key}", point, objective, units, within=f"with alpha_m <= {limit:g}",
+                               plain=f"{design_text}; plain S3 study (s3.rpm_sweep)", study="plain S3 study",
+                               thesis_case="Table 3-5 case", thesis_table="Table 3-5"),
             (f"beyond.gr_design.{key}.failure_margin", "margin of that optimum with any one absorber failed",
              float(point["verified_failure_margin"]), "s-1",
              f"modes below {ds.attrs['ground_resonance_band_hz']:g} Hz, set by {point['worst_failure'].values} "
@@ -349,6 +339,4 @@ def findings(ds: xr.Dataset) -> pd.DataFrame:
                  f"{int(tolerant.sum())} of {tolerant.size}", "",
                  f"least margin {float(ds['thesis_failure_margin'][weakest]):.4g} 1/s "
                  f"({ds['thesis_case'].values[weakest]}, {ds['thesis_worst_failure'].values[weakest]})"))
-    frame = pd.DataFrame(rows, columns=["id", "statement", "value", "unit", "note"])
-    frame["value"] = [significant(v) if isinstance(v, float) else v for v in frame["value"]]  # 4 digits, as printed
-    return frame
+    return findings_frame(rows)

@@ -39,7 +39,7 @@ import pandas as pd
 import xarray as xr
 
 from rotorabs import design, failures
-from rotorabs.claims import significant
+from rotorabs.claims import findings_frame
 from rotorabs.datasets import variable
 from rotorabs.studies import beyond_elastic_design as elastic
 from rotorabs.studies import beyond_vibration as vibration
@@ -83,7 +83,11 @@ def quantities(trim, rotor="bo105", n_elements=6, n_modes=8, n_harmonics=5, n_ps
     The response quantities are solved design by design and kept per design (the optimiser asks for the
     objective and each constraint of a population separately, and for subsets of it).
     """
-    case = vibration.flight_case(trim, rotor, n_elements, n_modes, n_harmonics, n_psi)
+    return _vocabulary(vibration.flight_case(trim, rotor, n_elements, n_modes, n_harmonics, n_psi))
+
+
+def _vocabulary(case: vibration.FlightCase) -> dict:
+    """:func:`quantities` of the rotor and flight condition of ``case``."""
     solved = {}  # design -> (hub load index, stroke): the optimiser asks for the constraints and the objective
     # of a population in separate calls, and for subsets of it
 
@@ -98,7 +102,8 @@ def quantities(trim, rotor="bo105", n_elements=6, n_modes=8, n_harmonics=5, n_ps
     def quantity(k):
         return lambda population: np.array([response(d)[k] for d in zip(*(v.tolist() for v in _arrays(population)))])
 
-    return {"hub_load_index": quantity(0), "absorber_stroke": quantity(1), **elastic.quantities(rotor, n_elements)}
+    return {"hub_load_index": quantity(0), "absorber_stroke": quantity(1),
+            **elastic.quantities(case.setup.rotor, case.setup.n_elements)}
 
 
 def response_problem(trim, bounds, *, objective="hub_load_index", sense="minimise", constraints=None,
@@ -190,7 +195,8 @@ def response_design(trim, *, bounds, objective=None, constraints=None, thesis_ca
     constraints = DEFAULT_CONSTRAINTS if constraints is None else constraints
     model = {"rotor": rotor, "n_elements": n_elements, "n_modes": n_modes, "n_harmonics": n_harmonics,
              "n_psi": n_psi}
-    vocabulary = quantities(trim, **model)  # one instance: the problem's evaluations share its kept responses
+    case = vibration.flight_case(trim, **model)
+    vocabulary = _vocabulary(case)  # one instance: the problem's evaluations share its kept responses
     problem = _problem(vocabulary, bounds, objective["name"], objective["sense"], constraints)
     sense, objective = objective["sense"], objective["name"]
     thesis, labels = _thesis_designs(thesis_cases, problem, restarts)
@@ -203,7 +209,6 @@ def response_design(trim, *, bounds, objective=None, constraints=None, thesis_ca
     verified = plain_quantities(trim, pd.DataFrame(optimum), **model)
     best, has_best, best_objective = design.best_within_limits(problem, thesis_values[objective], feasible_thesis)
     sign = 1.0 if problem.maximise else -1.0
-    case = vibration.flight_case(trim, **model)
     units, name = QUANTITY_ATTRS[objective]
     flags = {"flag_values": np.array([0, 1], dtype="i1"), "flag_meanings": "infeasible feasible"}
     cases = ("thesis_case",)
@@ -263,7 +268,8 @@ def response_front(trim, *, bounds, hub_load_limits, constraints=None, thesis_ca
         raise ValueError("hub_load_index is the front's swept limit (hub_load_limits), not a constraint here")
     model = {"rotor": rotor, "n_elements": n_elements, "n_modes": n_modes, "n_harmonics": n_harmonics,
              "n_psi": n_psi}
-    vocabulary = quantities(trim, **model)
+    case = vibration.flight_case(trim, **model)
+    vocabulary = _vocabulary(case)
     base = _problem(vocabulary, bounds, "elastic_lag_damping_ratio", "maximise", constraints)
     problem = _problem(vocabulary, bounds, "elastic_lag_damping_ratio", "maximise",
                        {**constraints, "hub_load_index": {"upper": float(limits[-1])}})
@@ -281,7 +287,6 @@ def response_front(trim, *, bounds, hub_load_limits, constraints=None, thesis_ca
     points = np.column_stack([thesis_values["elastic_lag_damping_ratio"], thesis_values["hub_load_index"]])
     on_front = np.zeros(within.size, dtype=bool)
     on_front[within] = design.nondominated(points[within], [True, False])
-    case = vibration.flight_case(trim, **model)
     dims, cases = ("hub_load_limit",), ("thesis_case",)
     flags = {"flag_values": np.array([0, 1], dtype="i1"), "flag_meanings": "infeasible feasible"}
     data = {
@@ -340,9 +345,7 @@ def findings(ds: xr.Dataset) -> pd.DataFrame:
         ("beyond.response_design.baseline", "4/rev hub load index of the blade without absorber", base, "lbf",
          f"the optimum's {100 * (float(ds['verified_hub_load_index']) / base - 1):+.1f} %"),
     ]
-    frame = pd.DataFrame(rows, columns=["id", "statement", "value", "unit", "note"])
-    frame["value"] = [significant(v) if isinstance(v, float) else v for v in frame["value"]]  # 4 digits, as printed
-    return frame
+    return findings_frame(rows)
 
 
 def front_findings(ds: xr.Dataset) -> pd.DataFrame:
@@ -367,6 +370,4 @@ def front_findings(ds: xr.Dataset) -> pd.DataFrame:
             (f"beyond.response_front.{key}.thesis_best", f"most lag damping of a Table 5-3 case within {limit:g} lbf",
              float(point["thesis_best_elastic_lag_damping_ratio"]), "1", best or "no case meets the limits"),
         ]
-    frame = pd.DataFrame(rows, columns=["id", "statement", "value", "unit", "note"])
-    frame["value"] = [significant(v) if isinstance(v, float) else v for v in frame["value"]]  # 4 digits, as printed
-    return frame
+    return findings_frame(rows)

@@ -168,8 +168,19 @@ def test_percentages_and_claims(bo_trim, bo_sweep, hart_trim, hart_sweep):
     row = frame.set_index("key").loc["root_drag_shear_case"]
     p = np.ptp(bo_sweep.root_drag_shear.sel(a=0.7, zeta_a=0.3).values, axis=-1)
     assert row.computed == pytest.approx(100 * (p[-1] / p[0] - 1), abs=0.01)
+    # "for most cases ... less than 10 %": the median of the |changes| (numpy on the raw sweep), with the
+    # largest change kept as a row of its own
+    radial = np.ptp(bo_sweep.root_radial_shear.values, axis=-1)
+    change = np.abs(100 * (radial[..., 1:] / radial[..., :1] - 1))
+    by_key = frame.set_index("key")
+    assert by_key.loc["root_radial_shear_median", "computed"] == pytest.approx(np.median(change), abs=0.01)
+    assert by_key.loc["root_radial_shear_median", "claim"] == "S5.root_radial_shear.max_change"
+    assert by_key.loc["root_radial_shear_max", "computed"] == pytest.approx(change.max(), abs=0.01)
+    assert by_key.loc["root_radial_shear_max", "claim"] == ""
     claims = pd.DataFrame(s5.claim_rows(bo_trim, bo_sweep, hart_trim, hart_sweep, CLAIMS_CSV), columns=COLUMNS)
     assert set(claims.status) <= {"reproduced", "differs"}
+    radial_note = claims.set_index("id").loc["S5.root_radial_shear.max_change", "note"]
+    assert f"{int((change < 10).sum())} of {change.size} cases within 10 %" in radial_note
     s5_ids = set(CLAIMS.loc[CLAIMS.study == "S5", "id"])
     structure = {i for i in s5_ids if i.startswith(("S5.table5-3.", "S5.table5-5.", "S5.table5-6.",
                                                     "S5.stiffness_ratio.", "S5.constant_spring_static."))}

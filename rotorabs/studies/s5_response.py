@@ -543,9 +543,10 @@ def thesis_percentages(bo, hart=None):
     """Every percentage of Sections 5.8.1-5.8.2 recomputed: list of dicts."""
     out = []
 
-    def add(key, text, thesis, value, unit, case=None, claim=None, kind="value"):
+    def add(key, text, thesis, value, unit, case=None, claim=None, kind="value", detail=""):
         out.append({"key": key, "thesis_statement": text, "thesis": thesis, "computed": float(value),
-                    "unit": unit, "case": _fmt(case) if case else "", "claim": claim or "", "kind": kind})
+                    "unit": unit, "case": _fmt(case) if case else "", "claim": claim or "", "kind": kind,
+                    "detail": detail})
 
     ratio = bo["stiffness_ratio"].sel(alpha_m=bo["alpha_m"][1:])
     add("stiffness_ratio_min", "k_static / k_dynamic from 9", 9, ratio.min(), "1", _case_of(ratio, "argmin"),
@@ -587,8 +588,13 @@ def thesis_percentages(bo, hart=None):
     add("root_vertical_flap_median", "... most within 4 %", 4, vert.median(), "%",
         kind="upper bound (median over the 27 cases)")
     rad = np.abs(_change(bo, "root_radial_shear"))
-    add("root_radial_shear_max", "root radial shear p2p change < 10 % for most cases", 10, rad.max(), "%",
-        _case_of(rad, "argmax"), "S5.root_radial_shear.max_change", kind="upper bound")
+    within = int((rad < 10.0).sum())
+    add("root_radial_shear_median", "root radial shear p2p change < 10 % for most cases", 10, rad.median(), "%",
+        claim="S5.root_radial_shear.max_change", kind="upper bound",
+        detail=f"{within} of {rad.size} cases within 10 %; the largest, {float(rad.max()):.1f} %, at "
+               f"{_fmt(_case_of(rad, 'argmax'))}")
+    add("root_radial_shear_max", "... the largest increases for the outboard absorber with low damping", np.nan,
+        rad.max(), "%", _case_of(rad, "argmax"))
     h4 = _hub_change(bo, 4, COMPONENTS)
     absh = np.abs(h4)
     add("hub_4p_median_change", "4/rev hub load changes on the order of 1-5 %", 5, absh.median(), "%",
@@ -657,6 +663,9 @@ _NOTES = {
     "S5.absorber_amp.max": "half peak-to-peak at a=0.7, zeta_a=0.3, alpha_m=0.05",
     "S5.flap_p2p.max_increase": "largest increase of the tip flap peak-to-peak over the 27 cases",
     "S5.root_drag_shear.increase.a=0.7.zeta_a=0.3.alpha_m=0.05": "peak-to-peak root drag shear over the baseline",
+    "S5.root_radial_shear.max_change": ("'for most cases examined ... small (less than 10 %)': the median absolute "
+                                        "peak-to-peak change over the 27 cases, the reading of the section's "
+                                        "other 'mostly' statements (root drag shear, root lag moment)"),
     "S5.hub_4p.outboard_decrease": "largest decrease of the Fx, Fy 4/rev amplitude over the a=0.7 cases",
     "S5.hart.absorber_amp.alpha_m=0.05": "HART I, a=0.5, zeta_a=0.3, half peak-to-peak",
     "S5.hart.root_drag_shear.increase.alpha_m=0.05": "HART I peak-to-peak root drag shear",
@@ -700,7 +709,8 @@ def claim_rows(bo105_trim, bo105_sweep, hart1_trim, hart1_sweep, thesis_claims) 
         if not cid or cid not in ids or cid.startswith("S5.stiffness_ratio"):
             continue
         unit = thesis_claims.set_index("id").loc[cid, "unit"]
-        note = _NOTES.get(cid, qd["thesis_statement"]) + (f" ({qd['case']})" if qd["case"] else "")
+        note = (_NOTES.get(cid, qd["thesis_statement"]) + (f" ({qd['case']})" if qd["case"] else "")
+                + (f"; {qd['detail']}" if qd["detail"] else ""))
         if qd["kind"] == "upper bound":
             row = _bound_row(cid, thesis_value(thesis_claims, cid), qd["computed"], unit, note)
         else:

@@ -196,7 +196,10 @@ def test_distributions_end_at_the_tip(case):
         for v in d.values():
             assert np.abs(v[:, -1]).max() < 1e-14
     # centrifugal radial shear: int m x dx (+ absorber m_a (a + x_s)), dynamic parts average out
-    scale = loads.mass_scale(system, DATA.section)
+    # the distributed-mass factor, recovered from the consistent mass matrix against an unscaled assembly
+    ref = beam.assemble(DATA.section, system.beam.nodes, directions=system.beam.directions)
+    scale = float(np.trace(system.beam.M_full) / np.trace(ref.M_full))
+    assert loads.mass_scale(system) == pytest.approx(scale, rel=1e-12)
     want = scale * 0.5
     if system.absorber is not None:
         want += float(system.absorber.mass) * (0.7 + 0.025)

@@ -212,6 +212,8 @@ class BeamSystem:
     free : ``(n,)`` indices of the unconstrained dofs kept by the boundary conditions.
     M, C, K : ``(..., n, n)`` the constrained matrices (``free`` rows and columns, plus
         the root springs of a hinged root).
+    mass_scale : ``(...)`` or scalar, the factor on the section's distributed mass the matrices
+        were assembled with (the loads' inertia uses the same).
     """
 
     nodes: np.ndarray
@@ -223,6 +225,7 @@ class BeamSystem:
     M: np.ndarray
     C: np.ndarray
     K: np.ndarray
+    mass_scale: np.ndarray | float = 1.0
 
     @property
     def dofs_per_node(self):
@@ -344,4 +347,4 @@ def assemble(section, nodes, *, directions=DIRECTIONS, collective=0.0, precone=0
         for d, name in enumerate(directions):
             k = int(np.flatnonzero(free == 2 * d + 1)[0])
             K[..., k, k] = K[..., k, k] + np.asarray(springs[name], dtype=float)
-    return BeamSystem(nodes, directions, M_full, C_full, K_full, free, M, C, K)
+    return BeamSystem(nodes, directions, M_full, C_full, K_full, free, M, C, K, np.asarray(mass_scale, dtype=float))

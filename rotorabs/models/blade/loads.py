@@ -98,11 +98,10 @@ class BladeLoads:
     moment: dict
 
 
-def mass_scale(system, section):
-    """Factor on the blade's distributed mass in ``system`` (``1 - alpha_m`` with ``keep_mass``),
-    recovered from its consistent mass matrix against the unscaled assembly."""
-    ref = beam.assemble(section, system.beam.nodes, directions=system.beam.directions)
-    return float(np.trace(system.beam.M_full) / np.trace(ref.M_full))
+def mass_scale(system):
+    """Factor on the blade's distributed mass in ``system`` (``1 - alpha_m`` with ``keep_mass``), as
+    the beam was assembled (single case)."""
+    return float(system.beam.mass_scale)
 
 
 def _quadrature(nodes, lower, n_gauss):
@@ -142,7 +141,7 @@ def force_summation(system, aero, section, response, controls, flight, psi, r=No
     nodes = np.asarray(system.beam.nodes, dtype=float)
     r = nodes.copy() if r is None else np.atleast_1d(np.asarray(r, dtype=float))
     q, qd, qdd = (response.physical(psi, k) for k in range(3))
-    scale = mass_scale(system, section)
+    scale = mass_scale(system)
 
     def interp(xq, el):
         N = hermite_interpolation(system, xq.ravel(), el.ravel())
@@ -356,7 +355,7 @@ def element_matrices(system, section, collective=0.0, precone=0.0, n_gauss=6, rt
     n_el, nd = len(nodes) - 1, len(b.directions)
     forces = [system.absorber.tension_share()] if system.absorber is not None else []
     el = beam.assemble(section, np.stack([nodes[:-1], nodes[1:]], axis=-1), directions=b.directions,
-                       collective=collective, precone=precone, mass_scale=mass_scale(system, section),
+                       collective=collective, precone=precone, mass_scale=mass_scale(system),
                        point_forces=forces, n_gauss=n_gauss)
     dofs = np.arange(n_el)[:, None] * 2 * nd + np.arange(4 * nd)
     for name, Ae, A in (("M", el.M_full, b.M_full), ("C", el.C_full, b.C_full), ("K", el.K_full, b.K_full)):

@@ -364,7 +364,7 @@ def strip(system, params, section=None, n_gauss=6):
     """
     nodes = np.asarray(system.beam.nodes, dtype=float)
     n_el = len(nodes) - 1
-    gs, gw = np.polynomial.legendre.leggauss(n_gauss)
+    gs, gw = beam.gauss_legendre(n_gauss)
     lo = np.maximum(nodes[:-1], params.root_cutout)
     hi = np.maximum(nodes[1:], lo)
     span = hi - lo

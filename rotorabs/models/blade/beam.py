@@ -43,6 +43,7 @@ rigid blade of thesis Chapter 2 and Appendix E.9.1).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cache
 
 import numpy as np
 
@@ -51,6 +52,7 @@ __all__ = [
     "Section",
     "BeamSystem",
     "mesh",
+    "gauss_legendre",
     "hermite",
     "tension",
     "assemble",
@@ -128,6 +130,15 @@ def _side(x, m, s, right):
     idx = np.clip(idx, 0, len(x) - 1)
     exact = np.isclose(x[idx], s)
     return np.where(exact, m[idx], np.interp(s, x, m))
+
+
+@cache
+def gauss_legendre(n_gauss):
+    """Gauss-Legendre points and weights on [-1, 1] (``numpy.polynomial.legendre.leggauss``), computed once
+    per ``n_gauss`` and returned read-only (the assembly, the strip and the loads ask for them per case)."""
+    points, weights = np.polynomial.legendre.leggauss(int(n_gauss))
+    points.flags.writeable = weights.flags.writeable = False
+    return points, weights
 
 
 def mesh(n_elements, root=0.0, tip=1.0, stations=()):
@@ -280,7 +291,7 @@ def assemble(section, nodes, *, directions=DIRECTIONS, collective=0.0, precone=0
     nodes = np.asarray(nodes, dtype=float)
     n_el = nodes.shape[-1] - 1
     length = np.diff(nodes, axis=-1)
-    gs, gw = np.polynomial.legendre.leggauss(n_gauss)
+    gs, gw = gauss_legendre(n_gauss)
     s = 0.5 * (gs + 1.0)
     xg = nodes[..., :-1, None] + length[..., None] * s  # (..., e, g)
     wg = 0.5 * gw * length[..., None]  # (..., e, g) weights incl. Jacobian

@@ -107,7 +107,7 @@ def mass_scale(system):
 def _quadrature(nodes, lower, n_gauss):
     """Gauss points and weights on ``[max(x_1, lower), x_2]`` of every element, for each
     ``lower`` (``(n_r,)``): ``x, w, element`` of shape ``(n_r, n_el n_gauss)``."""
-    gs, gw = np.polynomial.legendre.leggauss(n_gauss)
+    gs, gw = beam.gauss_legendre(n_gauss)
     lo = np.maximum(nodes[:-1], lower[:, None])
     hi = np.maximum(nodes[1:], lo)
     span = hi - lo

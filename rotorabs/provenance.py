@@ -25,8 +25,10 @@ def package_version() -> str:
     return __version__
 
 
+@cache
 def git_commit() -> str:
-    """Commit of the source tree, ``+dirty`` if it has uncommitted changes; ``unknown`` outside git."""
+    """Commit of the source tree, ``+dirty`` if it has uncommitted changes; ``unknown`` outside git.
+    Asked of git once per process (a job; a study's inner loops finalize datasets many times)."""
     try:
         head = subprocess.run(
             ["git", "rev-parse", "HEAD"], cwd=_ROOT, capture_output=True, text=True, check=True

@@ -8,6 +8,7 @@ import pytest
 import yaml
 
 from rotorabs import rotors
+from rotorabs.config import ConfigError
 
 REPO = Path(__file__).resolve().parents[1]
 SCHEMA = yaml.safe_load((REPO / "rotorabs" / "rotors" / "rotor.schema.yaml").read_text())
@@ -45,6 +46,27 @@ def test_user_rotor_file(tmp_path):
     rotor = rotors.load(user)
     assert rotor.name == "my_rotor" and rotor.value("radius") == 20.0
     assert rotors.blade_section(rotor).radius == 20.0
+
+
+def test_a_rotor_file_is_read_once_per_version_and_shared_read_only(tmp_path):
+    raw = yaml.safe_load(rotors.path("hart1").read_text())
+    user = tmp_path / "shared.yaml"
+    user.write_text(yaml.safe_dump(raw))
+    first = rotors.load(user)
+    assert rotors.load(str(user)) is first  # the same file version: the same object
+    with pytest.raises(TypeError):
+        first.parameters["radius"] = None
+    table = next(iter(first.tables.values()))
+    with pytest.raises(ValueError, match="read-only"):
+        table.data[table.columns[0]][0] = 1.0
+    raw["parameters"]["radius"]["value"] = 3.0  # an edited file (another size) is read again
+    user.write_text(yaml.safe_dump(raw))
+    assert rotors.load(user).value("radius") == 3.0 and first.value("radius") != 3.0
+    raw["parameters"]["radius"]["value"] = -1.0  # and a broken one refused every time, not cached
+    user.write_text(yaml.safe_dump(raw))
+    for _ in range(2):
+        with pytest.raises(ConfigError, match="radius"):
+            rotors.load(user)
 
 
 def test_unknown_rotor_is_an_error(tmp_path):

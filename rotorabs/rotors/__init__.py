@@ -19,8 +19,10 @@ nondimensionalisation: lengths by R, mass per length by m0, stiffness by
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 from importlib import resources
 from pathlib import Path
+from types import MappingProxyType
 
 import numpy as np
 
@@ -100,7 +102,7 @@ def load(rotor) -> Rotor:
     parameter, finite numbers, table stations in order);
     :class:`rotorabs.config.ConfigError` lists the problems.
     """
-    from rotorabs.config import ConfigError, read_yaml, rotor_data_problems  # (jsonschema: imported when used)
+    from rotorabs.config import ConfigError, rotor_data_problems  # (jsonschema: imported when used)
 
     if isinstance(rotor, Rotor):
         return rotor
@@ -112,7 +114,21 @@ def load(rotor) -> Rotor:
         file = Path(rotor)
         if not file.is_file():
             raise FileNotFoundError(f"rotor {rotor!r} is neither a package rotor ({', '.join(NAMES)}) nor a file")
-        raw, what = read_yaml(file, "rotor file"), f"rotor file {file}"
+        stat = file.stat()
+        return _load_file(file, file.resolve(), stat.st_mtime_ns, stat.st_size)
+    problems = rotor_data_problems(raw, what)
+    if problems:
+        raise ConfigError(f"invalid {what}:\n" + "\n".join(problems))
+    return _from_mapping(raw)
+
+
+@lru_cache(maxsize=32)
+def _load_file(file: Path, resolved: Path, mtime_ns: int, size: int) -> Rotor:
+    """The validated :class:`Rotor` of a rotor file, read and checked once per file version (``resolved``,
+    ``mtime_ns`` and ``size`` key the cache; an edited file is read again). Its tables are read-only."""
+    from rotorabs.config import ConfigError, read_yaml, rotor_data_problems
+
+    raw, what = read_yaml(file, "rotor file"), f"rotor file {file}"
     problems = rotor_data_problems(raw, what)
     if problems:
         raise ConfigError(f"invalid {what}:\n" + "\n".join(problems))
@@ -120,15 +136,18 @@ def load(rotor) -> Rotor:
 
 
 def _from_mapping(raw: dict) -> Rotor:
-    """The :class:`Rotor` of a rotor file's mapping."""
+    """The :class:`Rotor` of a rotor file's mapping, read-only throughout (mappings are proxies, table
+    columns read-only arrays), so that one loaded file can be shared."""
     params = {k: Parameter(v["value"], v["units"], v["source"]) for k, v in raw["parameters"].items()}
     tables = {}
     for k, t in (raw.get("tables") or {}).items():
-        rows = np.asarray(t["rows"], dtype=float)
+        rows = np.array(t["rows"], dtype=float)
+        rows.flags.writeable = False
         cols = tuple(t["columns"])
-        tables[k] = Table(t["source"], cols, dict(t["units"]),
-                          {c: rows[:, i] for i, c in enumerate(cols)})
-    return Rotor(raw["name"], raw["description"], params, tables, tuple(raw.get("notes", ())))
+        tables[k] = Table(t["source"], cols, MappingProxyType(dict(t["units"])),
+                          MappingProxyType({c: rows[:, i] for i, c in enumerate(cols)}))
+    return Rotor(raw["name"], raw["description"], MappingProxyType(params), MappingProxyType(tables),
+                 tuple(raw.get("notes", ())))
 
 
 @dataclass(frozen=True)

@@ -4,6 +4,7 @@ import dataclasses
 
 import numpy as np
 import pytest
+import scipy.integrate
 import scipy.linalg
 import scipy.optimize
 
@@ -185,6 +186,35 @@ def test_time_integration_matches_eigen_solution():
     exact = np.array([scipy.linalg.expm(A * (s - 0.2)) @ y_imp for s in t[after]])
     np.testing.assert_allclose(q[after, 0], exact[:, 0], atol=1e-8)
     np.testing.assert_allclose(q[after, 1] - x_eq, exact[:, 1], atol=1e-7)
+
+
+@pytest.mark.parametrize("kink_fraction", [1.0, 0.95, 1.05])
+def test_piecewise_time_history_against_runge_kutta(kink_fraction):
+    """Eq. 6.3 with the piecewise spring, kink as printed (the absorber crosses it twice a cycle, and grazes
+    it), inboard and outboard of the equilibrium: the branch-by-branch closed form against an independent
+    adaptive Runge-Kutta integration of the same equation (DOP853, tolerances far below the comparison)."""
+    sys = _system()
+    spring = ns.PiecewiseSpring.thesis(sys, 0.017 * sys.R, kink_fraction)
+    H = sys.M[0, 0] * sys.omega_zeta * np.radians(1.0)
+    t_end, t_impulse, n_out = 3.0, 1.5, 1201
+    t, q, v = ns.simulate(sys, spring, t_end, t_impulse, H, n_out=n_out)
+    K = sys.K.copy()
+    K[1, 1] -= sys.k_a
+    Minv = np.linalg.inv(sys.M)
+
+    def rhs(_t, y):
+        force = np.array([0.0, float(spring.force(y[1]))])
+        return np.concatenate([y[2:], Minv @ (sys.f_static - sys.C @ y[2:] - K @ y[:2] - force)])
+
+    kw = dict(method="DOP853", rtol=1e-12, atol=1e-15, dense_output=True)
+    first = scipy.integrate.solve_ivp(rhs, (0.0, t_impulse), np.zeros(4), **kw)
+    kicked = first.y[:, -1] + np.concatenate([[0.0, 0.0], Minv @ [H, 0.0]])
+    second = scipy.integrate.solve_ivp(rhs, (t_impulse, t_end), kicked, **kw)
+    ref = np.where(t < t_impulse, first.sol(np.minimum(t, t_impulse)), second.sol(np.maximum(t, t_impulse))).T
+    assert np.abs(q - ref[:, :2]).max(axis=0) == pytest.approx([0, 0], abs=1e-9 * np.abs(ref[:, :2]).max())
+    assert np.abs(v - ref[:, 2:]).max(axis=0) == pytest.approx([0, 0], abs=1e-8 * np.abs(ref[:, 2:]).max())
+    crossings = np.count_nonzero(np.diff(np.sign(q[:, 1] - spring.x_kink)))
+    assert crossings >= (10 if kink_fraction == 1.0 else 1)  # each case exercises the branch switching
 
 
 def test_log_decrement_against_eigenvalue_single_mode():

@@ -135,8 +135,95 @@ def static_equilibrium(system: TwoDof, spring: PiecewiseSpring):
     return (load - spring.k_static * spring.x_kink + spring.k_dynamic * spring.x_kink) / (spring.k_dynamic - w2)
 
 
-def simulate(system: TwoDof, spring: PiecewiseSpring | None, t_end, t_impulse, lag_impulse,
-             n_out=4001, rtol=1e-9, atol=1e-12, max_step=None):
+class _Branch:
+    """The motion on one branch of the spring, ``y' = A y + c`` with ``y = [q, q']``: exact in closed form,
+    ``y(tau) = y_eq + Re(V exp(Lambda tau) V^-1 (y(0) - y_eq))`` (``A = V Lambda V^-1``, ``y_eq`` the branch's
+    equilibrium)."""
+
+    def __init__(self, system: TwoDof, stiffness, load):
+        K = system.K.copy()
+        K[1, 1] += stiffness - system.k_a
+        Minv = np.linalg.inv(system.M)
+        A = np.block([[np.zeros((2, 2)), np.eye(2)], [-Minv @ K, -Minv @ system.C]])
+        c = np.concatenate([np.zeros(2), Minv @ load])
+        self.y_eq = -np.linalg.solve(A, c)
+        self.rates, self.V = np.linalg.eig(A)
+        self.V_inv = np.linalg.inv(self.V)
+
+    def states(self, y, tau):
+        """States ``(len(tau), 4)`` at the times ``tau`` (s, from ``y`` at ``tau = 0``)."""
+        z = self.V_inv @ (y - self.y_eq)
+        return self.y_eq + ((np.exp(np.multiply.outer(tau, self.rates)) * z) @ self.V.T).real
+
+
+def _branches(system: TwoDof, spring: PiecewiseSpring | None):
+    """``(inner, outer)`` branches of Eq. 6.3 with ``spring`` (``None``: the constant tuned spring, one branch
+    for both). Beyond the kink the spring force ``k_static x_kink + k_dynamic (x - x_kink)`` is the stiffness
+    ``k_dynamic`` and the constant ``(k_static - k_dynamic) x_kink`` moved to the load."""
+    f = np.asarray(system.f_static, dtype=float)
+    if spring is None:
+        one = _Branch(system, system.k_a, f)
+        return one, one
+    shift = np.array([0.0, (spring.k_static - spring.k_dynamic) * spring.x_kink])
+    return _Branch(system, spring.k_static, f), _Branch(system, spring.k_dynamic, f - shift)
+
+
+def _advance(y, t, times, inner, outer, x_kink, chunk=512):
+    """States ``(len(times), 4)`` at ``times`` (ascending, none before ``t``) from ``y`` at ``t``, switching
+    branches where the absorber displacement crosses ``x_kink`` (``inf``: one branch)."""
+    from scipy.optimize import brentq  # here: importing the model must not cost scipy.optimize
+
+    out = np.empty((len(times), 4))
+    side = bool(y[1] > x_kink)  # on the outer (tuned) branch
+    i, tangent = 0, False
+    while i < len(times):
+        branch = outer if side else inner
+        block = times[i:i + (1 if tangent else chunk)]
+        ys = branch.states(y, block - t)
+        wrong = (ys[:, 1] < x_kink) if side else (ys[:, 1] > x_kink)
+        if tangent or np.isinf(x_kink):  # one branch; or after a tangency, one step taken unchecked
+            out[i:i + len(ys)] = ys
+            y, t, i, tangent = ys[-1], block[-1], i + len(ys), False
+            continue
+        sign = 1.0 if side else -1.0
+
+        def g(tau, branch=branch, y=y, sign=sign):  # > 0 on this branch's side of the kink
+            return sign * (branch.states(y, np.array([tau]))[0, 1] - x_kink)
+
+        def speed(tau, branch=branch, y=y):
+            return branch.states(y, np.array([tau]))[0, 3]
+
+        # the first sample on the other side, or an excursion across the kink and back between two samples: a
+        # turning point of the absorber (velocity through zero towards the kink) beyond it
+        k = int(np.argmax(wrong)) if wrong.any() else len(block)
+        taus = np.concatenate([[0.0], block - t])
+        toward = -sign * np.concatenate([[y[3]], ys[:, 3]])
+        lo = hi = None
+        for j in np.flatnonzero((toward[:-1] > 0) & (toward[1:] <= 0) & (np.arange(len(block)) < k)):
+            turn = brentq(speed, taus[j], taus[j + 1], xtol=1e-15)
+            if g(turn) < 0.0:
+                k, lo, hi = j, taus[j], turn
+                break
+        if lo is None:
+            if k == len(block):
+                out[i:i + k] = ys
+                y, t, i = ys[-1], block[-1], i + k
+                continue
+            lo, hi = taus[k], taus[k + 1]
+        out[i:i + k] = ys[:k]
+        if g(lo) <= 0.0:  # at the kink and back at once: the first instant it was on this side, if any
+            lo = next((p for p in (hi * 0.5**n for n in range(1, 60)) if g(p) > 0.0), None)
+        if lo is None:  # touching the kink without entering this side: go on on the other branch
+            tangent, side = True, not side
+            continue
+        tau = brentq(g, lo, hi, xtol=1e-15)
+        y = branch.states(y, np.array([tau]))[0]
+        y[1] = x_kink
+        t, i, side = t + tau, i + k, not side
+    return out
+
+
+def simulate(system: TwoDof, spring: PiecewiseSpring | None, t_end, t_impulse, lag_impulse, n_out=4001):
     """Time history of Eq. 6.3 from rest with the centrifugal load on and a lag impulse.
 
     ``spring=None`` uses the constant tuned spring ``k_a``. ``lag_impulse`` is
@@ -144,46 +231,30 @@ def simulate(system: TwoDof, spring: PiecewiseSpring | None, t_end, t_impulse, l
     ``t_impulse``: an ideal impulse, i.e. a jump ``M^-1 [H, 0]`` of the
     velocities. Returns ``t`` (``n_out`` points on ``[0, t_end]``) and
     ``q`` of shape ``(n_out, 2)``, ``qdot`` likewise.
+
+    Exact up to rounding: on each side of the kink the equation is linear and its solution is the branch's
+    closed form (:class:`_Branch`). The absorber displacement is checked on a grid finer than an eighth of the
+    fastest period of either branch, and at every turning point of the absorber between two grid points (a
+    brief excursion across the kink and back); a crossing is located by a root search of the closed form
+    (``brentq``, 1e-15 s) and the motion continues on the other branch from there (the spring force, and so
+    the acceleration, is continuous at the kink). Independent check: ``tests/test_s6.py`` integrates Eq. 6.3
+    with ``scipy.integrate.solve_ivp`` (DOP853).
     """
-    M, C = system.M, system.C
-    K_lin = system.K.copy()
-    if spring is not None:
-        K_lin[1, 1] -= system.k_a  # the spring force is added separately
-    Minv = np.linalg.inv(M)
-    # y' = [v, g - B v - A q - s F_s(q_1)] with A = M^-1 K, B = M^-1 C, g = M^-1 f, s = M^-1 e_2, written
-    # out in floats: the right-hand side runs some 10^5 times, where numpy's per-call cost dominates
-    (a00, a01), (a10, a11) = (Minv @ K_lin).tolist()
-    (b00, b01), (b10, b11) = (Minv @ C).tolist()
-    g0, g1 = (Minv @ system.f_static).tolist()
-    s0, s1 = Minv[:, 1].tolist()
-    k_s, k_d, x_k = (0.0, 0.0, 0.0) if spring is None else (spring.k_static, spring.k_dynamic, spring.x_kink)
-
-    def rhs(_t, y):
-        q0, q1, v0, v1 = y.tolist()
-        f_s = (k_s * q1 if q1 <= x_k else k_s * x_k + k_d * (q1 - x_k)) if spring is not None else 0.0
-        return np.array([v0, v1, g0 - b00 * v0 - b01 * v1 - a00 * q0 - a01 * q1 - s0 * f_s,
-                         g1 - b10 * v0 - b11 * v1 - a10 * q0 - a11 * q1 - s1 * f_s])
-
-    if max_step is None:
-        k_max = system.k_a if spring is None else max(spring.k_static, spring.k_dynamic)
-        max_step = 0.05 * 2 * np.pi / np.sqrt(k_max / system.m_a)
-    from scipy.integrate import solve_ivp  # here: importing the model must not cost scipy.integrate
-
+    inner, outer = _branches(system, spring)
+    x_kink = np.inf if spring is None else spring.x_kink
     t_out = np.linspace(0.0, t_end, n_out)
-    segments = []
-    y0 = np.zeros(4)
-    for t0, t1 in ((0.0, t_impulse), (t_impulse, t_end)):
-        inside = t_out[(t_out >= t0) & (t_out <= t1)] if t1 < t_end else t_out[t_out >= t0]
-        sol = solve_ivp(rhs, (t0, t1), y0, method="DOP853", t_eval=inside, rtol=rtol, atol=atol,
-                        max_step=max_step, dense_output=True)
-        segments.append((inside, sol.sol(inside) if inside.size else np.zeros((4, 0))))
-        y0 = sol.y[:, -1] + np.concatenate([[0.0, 0.0], Minv @ np.array([lag_impulse, 0.0])])
-    # the impulse instant belongs to the second segment (post-impulse state)
-    t1, y1 = segments[0]
-    keep = t1 < t_impulse
-    t = np.concatenate([t1[keep], segments[1][0]])
-    y = np.concatenate([y1[:, keep], segments[1][1]], axis=1)
-    return t, y[:2].T, y[2:].T
+    fastest = max(np.abs(b.rates.imag).max() for b in (inner, outer))
+    n_sub = max(1, int(np.ceil((t_out[1] - t_out[0]) * fastest / (2 * np.pi) * 8)))
+    fine = (t_out[:-1, None] + np.diff(t_out)[:, None] * (np.arange(n_sub) / n_sub)).ravel()
+    is_output = np.zeros(fine.size + 1, dtype=bool)
+    is_output[::n_sub] = True
+    times = np.append(fine, t_end)
+    before = times < t_impulse
+    up_to = _advance(np.zeros(4), 0.0, np.append(times[before], t_impulse), inner, outer, x_kink)
+    kicked = up_to[-1] + np.concatenate([[0.0, 0.0], np.linalg.solve(system.M, [lag_impulse, 0.0])])
+    after = _advance(kicked, t_impulse, times[~before], inner, outer, x_kink)
+    y = np.concatenate([up_to[:-1], after])[is_output]
+    return t_out, y[:, :2], y[:, 2:]
 
 
 def log_decrement(t, signal, t_start, n_cycles=3, reference=0.0):

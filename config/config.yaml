@@ -60,6 +60,8 @@ s2:
     n_starts: 8             # multistart (Latin hypercube) inside the bounds
     profile_points: 51      # points of the profile of the cost over nu_zeta
     sigma: tolerance        # weights: each value's claims tolerance (rounding: the printed precision alone)
+    fold: odd               # rows 1, 3, ..., 27 identify (the reconciled scenario's nu_zeta), rows 2, 4, ..., 26 validate
+    cross_validation_fold: even   # rule s2_cross_validate_nu_zeta: the other way round, testing the odd rows
   figures:         # figure family (one job, rotorabs.figures module) -> thesis figures it draws
     s2_modal: ["2-4", "2-5", "2-6", "2-7", "2-8", "2-9", "2-10", "2-11", "2-12"]
     s2_frf: ["2-13", "2-14", "2-15"]
@@ -128,6 +130,7 @@ s5:
     static_offset: 0.025
   root_identification:        # that root identified on the odd elastic rows of Table 5-3, validated on the even rows (#13)
     split_name: elastic_odd     # rotorabs.studies.identify_s5_root.SPLITS
+    cross_validation_split: elastic_even   # rule s5_cross_validate_root: the even rows identify, the odd ones are tested
     bounds: [0.0, 0.1]          # r/R, stated before fitting: from the rotation axis to a 10 % R hub
     sigma: tolerance            # weights: each value's claims tolerance (rounding: the printed precision alone)
     n_starts: 2                 # one parameter: two starts and the profile across the bounds show any second minimum

@@ -224,6 +224,12 @@ def cross_field_problems(config) -> list[str]:
         low, high = bounds = config[path[0]][path[1]][path[2]]
         if not low < high:
             lines.append(f"  configuration: key '{'.'.join(path)}' = {bounds}: allowed: [low, high] with low < high")
+    for path, main, other in ((("s2", "nu_zeta_identification"), "fold", "cross_validation_fold"),
+                              (("s5", "root_identification"), "split_name", "cross_validation_split")):
+        section = config[path[0]][path[1]]
+        if section[main] == section[other]:
+            lines.append(f"  configuration: key '{'.'.join(path)}.{other}' = {section[other]}: allowed: another split "
+                         f"than {main} (the cross-validation tests the fitted claims on a fit that has not seen them)")
     spring = config["s6"]["nonlinear_spring"]
     if not 0 < spring["t_impulse"] < spring["t_end"]:
         lines.append(f"  configuration: key 's6.nonlinear_spring.t_impulse' = {spring['t_impulse']}: allowed: "

@@ -590,21 +590,54 @@ def _evidence(explained, inputs: dict) -> dict:
     return {cid: shown[cid] for cid in named}
 
 
+CROSS_VALIDATION_PREFIX = "cross_validation_"
+"""Prefix of the scenario scorecard's inputs that are identified inputs' cross-validation datasets, by the
+input's index in the scenario file (``cross_validation_3``)."""
+
+
+def _cross_validation(spec, inputs: dict) -> dict:
+    """Claim id -> its cross-validation status (:data:`rotorabs.scenarios.REPRODUCED_ON_CROSS_VALIDATION` or
+    :data:`rotorabs.scenarios.DIFFERS_ON_CROSS_VALIDATION`) for every claim an identified input with a
+    ``cross_validation`` dataset (``inputs`` named :data:`CROSS_VALIDATION_PREFIX` ``<index>``, Datasets or
+    netCDF paths) was fitted to. That dataset must hold each of them as a validation claim (its fit has not
+    seen them), else ``ValueError``."""
+    out = {}
+    for i, entry in enumerate(spec):
+        if "cross_validation" not in entry:
+            continue
+        ds = inputs[f"{CROSS_VALIDATION_PREFIX}{i}"]
+        ds = ds if isinstance(ds, xr.Dataset) else xr.open_dataset(ds)
+        role = dict(zip(ds["claim"].values.astype(str), ds["role"].values.astype(str)))
+        status = dict(zip(ds["claim"].values.astype(str), ds["status"].values.astype(str)))
+        unseen = [cid for cid in entry["fitted"] if role.get(cid) != "validation"]
+        if unseen:
+            raise ValueError(f"{entry['cross_validation']['dataset']} does not test {unseen}, which {entry['key']} "
+                             "was fitted to: it is not the complementary split")
+        out.update({cid: scenarios.REPRODUCED_ON_CROSS_VALIDATION
+                    if status[cid] == scenarios.REPRODUCED_ON_VALIDATION else scenarios.DIFFERS_ON_CROSS_VALIDATION
+                    for cid in entry["fitted"]})
+    return out
+
+
 def scenario_scorecard_frame(thesis_claims, scenario_file, scenario: str = "reconciled", **inputs) -> pd.DataFrame:
     """Every thesis claim as stated and in the input scenario ``scenario`` (:mod:`rotorabs.scenarios`).
 
     ``inputs``: the stated run's claims tables by study (``S2=...``), the scenario's as ``<scenario>_<study>``
-    (CSV paths or DataFrames) and the datasets of the scenario file's explained entries as
-    ``evidence_<i>`` (:data:`EVIDENCE_PREFIX`); ``scenario_file``: the scenario file, whose identified inputs
-    name the claims they were fitted to and validated on. Per claim: the stated value and status
-    (reproduced, differs, not covered), the scenario's value and status (:func:`rotorabs.scenarios.status_in`:
-    fitted, reproduced on validation, reproduced, the status an evidence dataset computed, differs, not
-    covered), the identified input or evidence behind it and the scenario's note (the reason).
+    (CSV paths or DataFrames), the datasets of the scenario file's explained entries as ``evidence_<i>``
+    (:data:`EVIDENCE_PREFIX`) and its identified inputs' cross-validation datasets as
+    ``cross_validation_<i>`` (:data:`CROSS_VALIDATION_PREFIX`); ``scenario_file``: the scenario file, whose
+    identified inputs name the claims they were fitted to and validated on. Per claim: the stated value and
+    status (reproduced, differs, not covered), the scenario's value and status
+    (:func:`rotorabs.scenarios.status_in`: fitted, reproduced on validation, reproduced, the status an evidence
+    dataset computed, differs, not covered), for a fitted claim its ``cross_validation_status`` (reproduced or
+    differs on cross-validation, empty otherwise), the identified input or evidence behind it and the
+    scenario's note (the reason).
     """
     thesis = load_thesis_claims(thesis_claims)
     prefix = f"{scenario}_"
     evidence = {k: v for k, v in inputs.items() if k.startswith(EVIDENCE_PREFIX)}
-    claims = {k: v for k, v in inputs.items() if k not in evidence}
+    crossed = {k: v for k, v in inputs.items() if k.startswith(CROSS_VALIDATION_PREFIX)}
+    claims = {k: v for k, v in inputs.items() if k not in evidence and k not in crossed}
     stated = scorecard_frame(thesis, **{k: v for k, v in claims.items() if not k.startswith(prefix)})
     theirs = scorecard_frame(thesis, **{k.removeprefix(prefix): v for k, v in claims.items() if k.startswith(prefix)})
     spec = scenarios.identified(scenario_file)
@@ -619,6 +652,8 @@ def scenario_scorecard_frame(thesis_claims, scenario_file, scenario: str = "reco
     out[f"{scenario}_value"] = theirs["computed_value"]
     out[f"{scenario}_status"] = [scenarios.status_in(cid, status, spec, shown)
                                  for cid, status in zip(theirs["id"], theirs["status"])]
+    cross = _cross_validation(spec, crossed)
+    out["cross_validation_status"] = [cross.get(c, "") for c in out["id"]]
     out["identified_input"] = [role.get(c, "") for c in out["id"]]
     out["note"] = theirs["note"]
     return out
@@ -627,7 +662,8 @@ def scenario_scorecard_frame(thesis_claims, scenario_file, scenario: str = "reco
 def scenario_counts_frame(thesis_claims, scenario_file, scenario: str = "reconciled", **inputs) -> pd.DataFrame:
     """Per study (and ``all``), the claims of :func:`scenario_scorecard_frame` by status as stated and in
     ``scenario`` (the statuses evidence datasets computed after the others), those reproduced as stated or
-    on validation, and those reproduced or explained by a computed counter-example."""
+    on validation, those reproduced or explained by a computed counter-example, the fitted claims only the
+    cross-validation fit reproduces, and those reproduced as stated, on validation or on cross-validation."""
     card = scenario_scorecard_frame(thesis_claims, scenario_file, scenario, **inputs)
     stated = pd.crosstab(card["study"], card["stated_status"]).reindex(columns=list(STATUSES), fill_value=0)
     known = [REPRODUCED, scenarios.REPRODUCED_ON_VALIDATION, scenarios.FITTED, DIFFERS, NOT_COVERED]
@@ -639,9 +675,14 @@ def scenario_counts_frame(thesis_claims, scenario_file, scenario: str = "reconci
     status = card[f"{scenario}_status"]
     reproduced = (card["stated_status"] == REPRODUCED) | (status == scenarios.REPRODUCED_ON_VALIDATION)
     explained = status.str.startswith(scenarios.EXPLAINED)
-    by_study = card.assign(reproduced=reproduced, accounted=reproduced | explained).groupby("study")
+    crossed = ~reproduced & (card["cross_validation_status"] == scenarios.REPRODUCED_ON_CROSS_VALIDATION)
+    by_study = card.assign(reproduced=reproduced, accounted=reproduced | explained, crossed=crossed,
+                           either=reproduced | crossed).groupby("study")
     table["reproduced_as_stated_or_on_validation"] = by_study["reproduced"].sum().astype(int)
     table["reproduced_or_explained"] = by_study["accounted"].sum().astype(int)
+    # fitted claims that only the cross-validation fit reproduces: counted apart, not as validation
+    table["reproduced_on_cross_validation_only"] = by_study["crossed"].sum().astype(int)
+    table["reproduced_as_stated_on_validation_or_cross_validation"] = by_study["either"].sum().astype(int)
     table["total"] = card.groupby("study").size()
     table.loc["all"] = table.sum()
     return table.reset_index()

@@ -40,6 +40,10 @@ IDENTIFICATION_DIR = "results/identification"
 and explanations come from, computed once for every scenario (the workflow does not rerun them in one)."""
 
 FITTED, REPRODUCED_ON_VALIDATION, EXPLAINED = "fitted", "reproduced on validation", "explained"
+REPRODUCED_ON_CROSS_VALIDATION = "reproduced on cross-validation"
+DIFFERS_ON_CROSS_VALIDATION = "differs on cross-validation"
+"""A fitted claim's status under the identification on the complementary split (``cross_validation`` of an
+identified input): the fit that has not seen it reproduces it, or not."""
 THESIS_INCONSISTENCY = f"{EXPLAINED}: thesis inconsistency"
 """The statuses of a claim under identified inputs, the start of an evidence dataset's status for a
 claim a computed counter-example explains, and that status for a thesis inconsistency. Here, not in

@@ -236,10 +236,15 @@ def test_s2_split_is_disjoint_and_spans_every_level():
     spec = identify_s2.split(cases)
     assert not spec.fitted_ids & spec.validation_ids
     assert spec.fitted_ids | spec.validation_ids == set(cases["id"])
+    assert spec.fitted_ids == set(cases["id"].tolist()[0::2])  # the odd printed rows fit
     for ids in (spec.fitted_ids, spec.validation_ids):
         subset = cases[cases["id"].isin(ids)]
         for k in ("a", "zeta_a", "alpha_m"):
             assert set(subset[k]) == set(cases[k]), k
+    other = identify_s2.split(cases, "even")  # the cross-validation: the same halves the other way round
+    assert other.fitted_ids == spec.validation_ids and other.validation_ids == spec.fitted_ids
+    with pytest.raises(ValueError, match="fold"):
+        identify_s2.split(cases, "third")
 
 
 def test_s2_worked_example(worked, tmp_path):

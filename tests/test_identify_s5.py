@@ -88,11 +88,14 @@ def test_root_splits_are_disjoint(name):
     check_disjoint(spec)
     assert spec.fitted_ids and spec.validation_ids and not spec.fitted_ids & spec.validation_ids
     rigid = {c for c in TABLE["id"] if c.startswith("S2.")}
-    left_out = {"rigid_odd": rigid - spec.fitted_ids, "elastic_odd": rigid}.get(name, set())  # rows neither set uses
+    left_out = {"rigid_odd": rigid - spec.fitted_ids, "elastic_odd": rigid, "elastic_even": rigid}.get(name, set())
     assert spec.fitted_ids | spec.validation_ids == set(TABLE["id"]) - left_out
+    elastic = TABLE.loc[TABLE["column"] == "elastic", "id"].tolist()
     if name == "elastic_odd":  # the scenario's: odd elastic rows fit, even elastic rows test
-        elastic = TABLE.loc[TABLE["column"] == "elastic", "id"].tolist()
         assert spec.fitted_ids == set(elastic[0::2]) and spec.validation_ids == set(elastic[1::2])
+    if name == "elastic_even":  # its cross-validation: the same two halves, the other way round
+        odd = root.split(TABLE, "elastic_odd")
+        assert spec.fitted_ids == odd.validation_ids and spec.validation_ids == odd.fitted_ids
     if name == "rigid":
         assert all(c.startswith("S2.") for c in spec.fitted_ids)
         assert all(c.startswith("S5.table5-3.elastic.") for c in spec.validation_ids)

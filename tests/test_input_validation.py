@@ -63,6 +63,12 @@ MUTATIONS = [
     ({"s6": {"nonlinear_spring": {"t_impulse": 20.0}}}, ["s6.nonlinear_spring.t_impulse", "20.0", "t_end = 10.0"]),
     ({"s5": {"response": {"waterbed": {"fine_max": 30.0}}}}, ["waterbed.fine_max", "frequency_max = 25.0"]),
     ({"s5": {"root_offset_sensitivity": {"root_offsets": [0.0, 0.3]}}}, ["root_offsets", "innermost 0.3"]),
+    ({"s2": {"nu_zeta_identification": {"cross_validation_fold": "odd"}}},
+     ["s2.nu_zeta_identification.cross_validation_fold", "another split than fold"]),
+    ({"s5": {"root_identification": {"cross_validation_split": "elastic_odd"}}},
+     ["s5.root_identification.cross_validation_split", "another split than split_name"]),
+    ({"s5": {"root_identification": {"cross_validation_split": "elastic_all"}}},
+     ["s5.root_identification.cross_validation_split", "'elastic_all'"]),
     ({"s5": {"response": {"bo105_trim": {"mu": 5}}}}, ["bo105_trim.mu", "<= 1"]),
     ({"limits": {"memory_share": 0.0}}, ["limits.memory_share", "> 0"]),
 ]

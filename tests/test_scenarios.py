@@ -31,21 +31,28 @@ def test_reconciled_scenario_loads_and_sets_each_identified_value():
     assert not scenario.fitted_ids & scenario.validation_ids
 
 
+def identification_settings(config, study, section, cross_key):
+    """A configuration's identification section as its job passes it (without the cross-validation's split)."""
+    return {k: v for k, v in config[study][section].items() if k != cross_key}
+
+
 def identification_now(key, config):
     """(estimate, standard error, fitted ids, validation ids) of the identification job behind ``key``."""
     claims = REPO / "data/thesis_claims.csv"
+    root_settings = identification_settings(config, "s5", "root_identification", "cross_validation_split")
     if key == "s2.table_5_3.nu_zeta":
-        ds = identify_s2.study(claims, bounds=tuple(config["s2"]["nu_zeta_identification"]["bounds"]))
+        ds = identify_s2.study(claims, **identification_settings(config, "s2", "nu_zeta_identification",
+                                                                 "cross_validation_fold"))
         roles = dict(zip(ds["claim"].values.astype(str), ds["role"].values.astype(str)))
         estimate, error = float(ds["estimate"][0]), float(ds["standard_error"][0])
     elif key == "rotors.bo105.structural_root":
-        ds = identify_s5_root.study(claims, **config["s5"]["root_identification"])
+        ds = identify_s5_root.study(claims, **root_settings)
         roles = dict(zip(ds["claim"].values.astype(str), ds["role"].values.astype(str)))
         estimate, error = float(ds["estimate"][0]), float(ds["standard_error"][0])
     elif key == "s5.response.bo105_trim.flat_plate":
         response = config["s5"]["response"]
         trim = {k: response["bo105_trim"][k] for k in ("mu", "n_elements", "n_modes", "n_harmonics")}
-        root = identify_s5_root.study(claims, **config["s5"]["root_identification"])
+        root = identify_s5_root.study(claims, **root_settings)
         ds = identify_s5_trim.bo105_study(claims, **trim, **response["trim_identification"], root_identification=root)
         estimate, error = float(ds["estimate"][0]), float(ds["standard_error"][0])
         name = identify_s5_trim.FLAT_PLATE.name  # the split of f_e/A alone (the tail-rotor factor is not carried)
@@ -192,6 +199,40 @@ def test_explained_claims_take_the_status_their_dataset_computes(tmp_path):
     with pytest.raises(KeyError, match="B.3"):
         report.scenario_scorecard_frame(thesis, scenario, B=run, reconciled_B=run,
                                         evidence_0=evidence(["B.1", "B.2"], ["differs", "differs"]))
+
+
+def test_fitted_claims_take_their_cross_validation_status(tmp_path):
+    """A claim an identified input was fitted to takes the status the complementary split's fit gives it; it
+    is counted apart from validation, and a cross-validation dataset that does not test every fitted claim is
+    refused."""
+    thesis = pd.DataFrame({"id": ["C.1", "C.2", "C.3", "C.4"], "study": "C", "quantity": "q", "thesis_value": 1.0,
+                           "unit": "%", "where": "5.8"})
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text(yaml.safe_dump({"description": "d", "overlay": {"x": 1}, "identified": [
+        {"key": "a.b", "value": 1.0, "uncertainty": 0.1, "unit": "1", "identified_by": "t",
+         "fitted": ["C.1", "C.2", "C.3"], "validation": ["C.4"],
+         "cross_validation": {"shown_by": "rule cv", "dataset": "results/identification/cv.nc"}}]}))
+    stated = claims_table([("C.1", 2, "differs", ""), ("C.2", 1, "reproduced", ""), ("C.3", 2, "differs", ""),
+                           ("C.4", 2, "differs", "")])
+    theirs = claims_table([(c, 1, "reproduced", "") for c in ("C.1", "C.2", "C.3", "C.4")])
+
+    def fold(statuses, roles=("validation",) * 3 + ("fitted",)):
+        return xr.Dataset({"status": ("claim", np.array(statuses)), "role": ("claim", np.array(roles))},
+                          coords={"claim": np.array(["C.1", "C.2", "C.3", "C.4"])})
+
+    other = fold(["reproduced on validation", "reproduced on validation", "differs", "fitted"])
+    card = report.scenario_scorecard_frame(thesis, scenario, C=stated, reconciled_C=theirs, cross_validation_0=other)
+    assert card["reconciled_status"].tolist() == ["fitted"] * 3 + ["reproduced on validation"]
+    assert card["cross_validation_status"].tolist() == ["reproduced on cross-validation"] * 2 + [
+        "differs on cross-validation", ""]
+    counts = report.scenario_counts_frame(thesis, scenario, C=stated, reconciled_C=theirs,
+                                          cross_validation_0=other).set_index("study")
+    assert counts.loc["C", "reproduced_as_stated_or_on_validation"] == 2  # C.2 as stated, C.4 on validation
+    assert counts.loc["C", "reproduced_on_cross_validation_only"] == 1  # C.1 (C.2 already counts as stated)
+    assert counts.loc["C", "reproduced_as_stated_on_validation_or_cross_validation"] == 3
+    with pytest.raises(ValueError, match="C.3"):  # a fold that fitted C.3 cannot test it
+        report.scenario_scorecard_frame(thesis, scenario, C=stated, reconciled_C=theirs, cross_validation_0=fold(
+            ["reproduced on validation"] * 2 + ["fitted", "fitted"], ("validation", "validation", "fitted", "fitted")))
 
 
 def test_index_groups_the_counts_by_scenario():

@@ -13,6 +13,9 @@ identified:
     uncertainty: 0.00634
     unit: "1"
     identified_by: rule s2_identify_nu_zeta, results/identification/s2_nu_zeta_identification.nc
+    cross_validation:   # the other fold fitted: its status for the claims this value was fitted to
+      shown_by: rule s2_cross_validate_nu_zeta
+      dataset: results/identification/s2_nu_zeta_cross_validation.nc
     note: >-
       the rigid-blade lag frequency (/rev) behind Table 5-3, which compares the rigid blade with the
       elastic BO-105-type blade whose first lag frequency the thesis does not print; fitted on the odd
@@ -81,6 +84,9 @@ identified:
     uncertainty: 0.00244
     unit: "1"
     identified_by: rule s5_identify_root, results/identification/s5_root_identification.nc
+    cross_validation:   # the other split fitted: its status for the claims this value was fitted to
+      shown_by: rule s5_cross_validate_root
+      dataset: results/identification/s5_root_cross_validation.nc
     note: >-
       the station / R where the uniform BO-105-type elastic blade of Table 5-3 is cantilevered (the thesis gives
       none; r0 = 0 as stated), fitted on the odd elastic rows and tested on the even rows, each value weighted by

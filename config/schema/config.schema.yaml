@@ -217,7 +217,7 @@ properties:
       nu_zeta_identification:
         type: object
         additionalProperties: false
-        required: [bounds, n_starts, profile_points, sigma]
+        required: [bounds, n_starts, profile_points, sigma, fold, cross_validation_fold]
         properties:
           bounds:
             type: array
@@ -227,6 +227,8 @@ properties:
           n_starts: {type: integer, minimum: 1, maximum: 1000}
           profile_points: {type: integer, minimum: 3, maximum: 10000}
           sigma: {$ref: "#/$defs/sigma_model"}
+          fold: {enum: [odd, even]}                    # rotorabs.studies.identify_s2.FOLDS
+          cross_validation_fold: {enum: [odd, even]}   # the other one (cross-field check)
       table_5_3:
         type: object
         additionalProperties: false
@@ -386,9 +388,10 @@ properties:
       root_identification:
         type: object
         additionalProperties: false
-        required: [split_name, bounds, sigma, n_starts, profile_points, n_elements, static_offset]
+        required: [split_name, cross_validation_split, bounds, sigma, n_starts, profile_points, n_elements, static_offset]
         properties:
-          split_name: {enum: [rigid, alternate, rigid_odd, elastic_odd]}
+          split_name: {enum: [rigid, alternate, rigid_odd, elastic_odd, elastic_even]}
+          cross_validation_split: {enum: [rigid, alternate, rigid_odd, elastic_odd, elastic_even]}
           bounds:
             type: array
             minItems: 2

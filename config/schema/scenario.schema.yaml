@@ -28,6 +28,13 @@ properties:
         fitted: {type: array, minItems: 1, items: {type: string, minLength: 1}, uniqueItems: true}
         validation: {type: array, items: {type: string, minLength: 1}, uniqueItems: true}
         note: {type: string}
+        cross_validation:   # the same identification on the complementary split: it tests the fitted claims
+          type: object
+          additionalProperties: false
+          required: [shown_by, dataset]
+          properties:
+            shown_by: {type: string, minLength: 1}                    # the rule that computes the dataset
+            dataset: {type: string, pattern: "^results/identification/[A-Za-z0-9_.-]+\\.nc$"}
   explained:
     type: array
     items:

@@ -40,15 +40,26 @@ from rotorabs.studies import s2
 NU_ZETA = Parameter("nu_zeta", 0.6, 0.85, units="1")
 """The unstated input, rotating lag frequency in /rev, with its bounds."""
 
-SPLIT = ("alternate printed rows of Table 5-3: rows 1, 3, ..., 27 identify, rows 2, 4, ..., 26 validate "
-         "(each subset spans every level of a, zeta_a and alpha_m)")
+FOLDS = {
+    "odd": ("alternate printed rows of Table 5-3: rows 1, 3, ..., 27 identify, rows 2, 4, ..., 26 validate "
+            "(each subset spans every level of a, zeta_a and alpha_m)"),
+    "even": ("alternate printed rows of Table 5-3, the other way round (cross-validation of the odd fold): rows "
+             "2, 4, ..., 26 identify, rows 1, 3, ..., 27 validate"),
+}
+"""The two halves of the alternate-row split: ``"odd"`` is the reconciled scenario's; ``"even"`` tests the odd
+rows, which the scenario's ``nu_zeta`` was fitted to, on a fit that has not seen them."""
+SPLIT = FOLDS["odd"]
 
 
-def split(cases: pd.DataFrame) -> Identification:
-    """The identification / validation split of the Table 5-3 cases (:func:`s2.table_5_3_cases`, printed order)."""
+def split(cases: pd.DataFrame, fold: str = "odd") -> Identification:
+    """The identification / validation split ``fold`` (:data:`FOLDS`) of the Table 5-3 cases
+    (:func:`s2.table_5_3_cases`, printed order)."""
+    if fold not in FOLDS:
+        raise ValueError(f"fold must be one of {sorted(FOLDS)}, got {fold!r}")
     ids = cases["id"].tolist()
-    return Identification(fitted={NU_ZETA.name: tuple(ids[0::2])}, validation={NU_ZETA.name: tuple(ids[1::2])},
-                          split=SPLIT)
+    odd, even = tuple(ids[0::2]), tuple(ids[1::2])
+    fitted, validation = (odd, even) if fold == "odd" else (even, odd)
+    return Identification(fitted={NU_ZETA.name: fitted}, validation={NU_ZETA.name: validation}, split=FOLDS[fold])
 
 
 def damping_model(cases: pd.DataFrame):
@@ -58,9 +69,10 @@ def damping_model(cases: pd.DataFrame):
 
 
 def study(thesis_claims, bounds=(NU_ZETA.lower, NU_ZETA.upper), n_starts: int = 8,
-          profile_points: int = 51, sigma: str = "tolerance") -> xr.Dataset:
-    """Identify ``nu_zeta`` (within ``bounds``, /rev, stated before fitting) on the identification rows, with
-    the ``sigma`` model of the printed values (module docstring), then score every Table 5-3 rigid case.
+          profile_points: int = 51, sigma: str = "tolerance", fold: str = "odd") -> xr.Dataset:
+    """Identify ``nu_zeta`` (within ``bounds``, /rev, stated before fitting) on the identification rows of
+    ``fold`` (:data:`FOLDS`), with the ``sigma`` model of the printed values (module docstring), then score
+    every Table 5-3 rigid case.
 
     Returns the :meth:`rotorabs.identify.IdentificationResult.to_dataset` variables (targets: the
     identification claims, lag damping ratios) plus, over ``claim`` (all 27 ids): ``thesis_lag_damping_ratio``,
@@ -70,7 +82,7 @@ def study(thesis_claims, bounds=(NU_ZETA.lower, NU_ZETA.upper), n_starts: int = 
     """
     claims = load_thesis_claims(thesis_claims)
     cases = s2.table_5_3_cases(claims)
-    spec = split(cases)
+    spec = split(cases, fold)
     printed = claims.set_index("id")["thesis_value"]
     fitted = cases[cases["id"].isin(spec.fitted_ids)]
     targets = Targets.from_printed(fitted["id"], printed[fitted["id"]], scale=0.01, sigma=sigma)
@@ -94,7 +106,7 @@ def study(thesis_claims, bounds=(NU_ZETA.lower, NU_ZETA.upper), n_starts: int = 
     }
     ds = result.to_dataset().assign(claim_vars)
     ds = ds.assign_coords(claim=variable(cases["id"].to_numpy(str), C, "1", "thesis claim id"))
-    ds.attrs.update(split=spec.split, sigma_model=sigma)
+    ds.attrs.update(split=spec.split, fold=fold, sigma_model=sigma)
     return ds
 
 

@@ -27,6 +27,8 @@ Stated before fitting:
     identify ``r0`` through the elastic model, elastic rows 2, 4, ..., 26 validate it. No rigid row is
     used, so the split is disjoint from that of ``nu_zeta``, and the rigid blade keeps its own lag
     frequency (the thesis does not say that the two blades share one).
+  - ``"elastic_even"``: the other way round, the cross-validation of ``"elastic_odd"``: the odd rows, which
+    the scenario's ``r0`` was fitted to, are tested on a fit to the even rows alone.
 
 * uncertainty (``sigma``, :data:`rotorabs.identify.SIGMA_MODELS`): ``"rounding"``, the printed precision
   (one decimal, percent of critical: ``0.05 / sqrt(3)`` points, :func:`rotorabs.identify.rounding_sigma`),
@@ -72,6 +74,8 @@ SPLITS = {
                   "r0 through nu_L1(r0) in the rigid model; the 27 elastic values validate it"),
     "elastic_odd": ("elastic rows 1, 3, ..., 27 of Table 5-3 identify r0 through the elastic model; elastic rows "
                     "2, 4, ..., 26 validate it (no rigid row is used)"),
+    "elastic_even": ("elastic rows 2, 4, ..., 26 of Table 5-3 identify r0 through the elastic model; elastic rows "
+                     "1, 3, ..., 27 validate it (the cross-validation of elastic_odd)"),
 }
 
 SCENARIO_SPLIT = "elastic_odd"
@@ -109,6 +113,8 @@ def split(table: pd.DataFrame, name: str = "rigid") -> Identification:
         fitted, validation = rigid[0::2], elastic
     elif name == "elastic_odd":
         fitted, validation = elastic[0::2], elastic[1::2]
+    elif name == "elastic_even":
+        fitted, validation = elastic[1::2], elastic[0::2]
     else:
         raise ValueError(f"split must be one of {sorted(SPLITS)}, got {name!r}")
     return Identification(fitted={ROOT_OFFSET.name: tuple(fitted)}, validation={ROOT_OFFSET.name: tuple(validation)},
@@ -154,7 +160,7 @@ def study(thesis_claims, split_name: str = "rigid", bounds=(ROOT_OFFSET.lower, R
           static_offset: float = s5_modes.STATIC_OFFSET, collective_deg=None, sigma: str = "rounding") -> xr.Dataset:
     """Identify ``r0`` (r/R, within ``bounds``, stated before fitting) on the ``split_name`` identification
     claims (:data:`SPLITS`) with the ``sigma`` model of the printed values (module docstring), then score
-    the split's Table 5-3 claims (all 54; 41 for ``"rigid_odd"``, 27 for ``"elastic_odd"``).
+    the split's Table 5-3 claims (all 54; 41 for ``"rigid_odd"``, 27 for ``"elastic_odd"`` and ``"elastic_even"``).
 
     Returns the :meth:`rotorabs.identify.IdentificationResult.to_dataset` variables (targets: the
     identification claims, lag damping ratios) plus, over ``claim`` (the scored ids, rigid then elastic):

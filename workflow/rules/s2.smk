@@ -3,7 +3,10 @@ S2 = config["s2"]
 S2_SOLVER = solver("rotorabs.studies.s2")
 S2_COMMON = {"nu_zeta": S2["nu_zeta"], "zeta_L": S2["zeta_L"]}
 S2_DATA = {**{k: f"results/s2/s2_{k}.nc" for k in ("modal", "frf", "amplitude_1rev", "table_5-3")},
-           "nu_zeta_identification": f"{IDENTIFICATION_DIR}/s2_nu_zeta_identification.nc"}
+           "nu_zeta_identification": f"{IDENTIFICATION_DIR}/s2_nu_zeta_identification.nc",
+           "nu_zeta_cross_validation": f"{IDENTIFICATION_DIR}/s2_nu_zeta_cross_validation.nc"}
+# the identification's settings; the cross-validation runs the same ones on the other fold
+S2_IDENTIFICATION = {k: v for k, v in S2["nu_zeta_identification"].items() if k != "cross_validation_fold"}
 S2_FIGURE_DATA = {"s2_modal": {"modal": S2_DATA["modal"]}, "s2_frf": {"frf": S2_DATA["frf"]},
                   "s2_amplitude": {"amplitude": S2_DATA["amplitude_1rev"]}}
 figure_families("s2", S2_FIGURE_DATA.get, lambda c: {k: c["s2"][k] for k in ("nu_zeta", "zeta_L", "grid", "frf")})
@@ -16,6 +19,11 @@ S2_TABLES = [
                  "Table 5-3 rigid column: nu_zeta identified on the odd rows (fitted) and tested on the even rows "
                  "(validation), lag-mode damping in % critical", S2_DATA["nu_zeta_identification"],
                  "rotorabs.studies.identify_s2.validation_frame", identification="identification"),
+    report_table("s2_nu_zeta_cross_validation", "s2_nu_zeta_cross_validation",
+                 "Table 5-3 rigid column, cross-validation: nu_zeta identified on the even rows (fitted) and tested on "
+                 "the odd rows, to which the reconciled scenario's nu_zeta was fitted, lag-mode damping in % critical",
+                 S2_DATA["nu_zeta_cross_validation"], "rotorabs.studies.identify_s2.validation_frame",
+                 identification="cross_validation"),
     table("rotorabs.studies.s2.claims", REPORT_CLAIMS["S2"], modal="modal", amplitude="amplitude", table="table",
           thesis_claims="thesis_claims"),
 ]
@@ -112,13 +120,35 @@ rule s2_identify_nu_zeta:
         S2_DATA["nu_zeta_identification"],
     params:
         function="rotorabs.studies.identify_s2.study",
-        kwargs=plain(S2["nu_zeta_identification"]),
+        kwargs=plain(S2_IDENTIFICATION),
         title="S2 Table 5-3 rigid column: nu_zeta identified on the odd rows, validated on the even rows",
         solver=solver("rotorabs.studies.identify_s2"),
     log:
         "results/logs/s2_identify_nu_zeta.log",
     benchmark:
         "results/benchmarks/s2_identify_nu_zeta.tsv"
+    priority: BEFORE_FIGURES
+    conda:
+        ENV
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s2_cross_validate_nu_zeta:
+    """The same nu_zeta identification on the other fold: the rows the scenario's nu_zeta was fitted to, tested."""
+    input:
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        S2_DATA["nu_zeta_cross_validation"],
+    params:
+        function="rotorabs.studies.identify_s2.study",
+        kwargs=plain({**S2_IDENTIFICATION, "fold": S2["nu_zeta_identification"]["cross_validation_fold"]}),
+        title="S2 Table 5-3 rigid column, cross-validation: nu_zeta identified on the other fold of rows",
+        solver=solver("rotorabs.studies.identify_s2"),
+    log:
+        "results/logs/s2_cross_validate_nu_zeta.log",
+    benchmark:
+        "results/benchmarks/s2_cross_validate_nu_zeta.tsv"
     priority: BEFORE_FIGURES
     conda:
         ENV
@@ -133,6 +163,7 @@ rule s2_tables:
         amplitude=S2_DATA["amplitude_1rev"],
         table=S2_DATA["table_5-3"],
         identification=S2_DATA["nu_zeta_identification"],
+        cross_validation=S2_DATA["nu_zeta_cross_validation"],
         thesis_claims=THESIS_CLAIMS,
     output:
         table_outputs(S2_TABLES, "S2"),

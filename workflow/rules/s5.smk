@@ -4,7 +4,10 @@ S5 = config["s5"]
 S5_SOLVER = solver("rotorabs.studies.s5_modes")
 S5_DATA = {**{k: f"results/s5/s5_{k}.nc" for k in ("table_5-5", "table_5-3_elastic", "table_5-6", "fig_5-5",
                                                     "root_offset")},
-           "root_identification": f"{IDENTIFICATION_DIR}/s5_root_identification.nc"}
+           "root_identification": f"{IDENTIFICATION_DIR}/s5_root_identification.nc",
+           "root_cross_validation": f"{IDENTIFICATION_DIR}/s5_root_cross_validation.nc"}
+# the identification's settings; the cross-validation runs the same ones on the other split
+S5_ROOT_IDENTIFICATION = {k: v for k, v in S5["root_identification"].items() if k != "cross_validation_split"}
 RIGID_TABLE_5_3 = S2_DATA["table_5-3"]
 REPORT_CLAIMS["S5"] = "results/tables/claims_s5.csv"
 S5_TABLES = [  # written by rule s5_tables (s5_response.smk) with the part-2 tables and the S5 claims
@@ -25,6 +28,11 @@ S5_TABLES = [  # written by rule s5_tables (s5_response.smk) with the part-2 tab
                  "(fitted) and tested on the even rows (validation), lag-mode damping in % critical",
                  S5_DATA["root_identification"], "rotorabs.studies.identify_s5_root.validation_frame",
                  identification="root_identification"),
+    report_table("s5_root_cross_validation", "s5_root_cross_validation",
+                 "Table 5-3 elastic column, cross-validation: r0 identified on the even rows (fitted) and tested on the "
+                 "odd rows, to which the reconciled scenario's r0 was fitted, lag-mode damping in % critical",
+                 S5_DATA["root_cross_validation"], "rotorabs.studies.identify_s5_root.validation_frame",
+                 identification="root_cross_validation"),
 ]
 
 
@@ -150,7 +158,7 @@ rule s5_identify_root:
         S5_DATA["root_identification"],
     params:
         function="rotorabs.studies.identify_s5_root.study",
-        kwargs=plain(S5["root_identification"]),
+        kwargs=plain(S5_ROOT_IDENTIFICATION),
         title="S5 Table 5-3 elastic column: structural root identified on the odd rows, validated on the even rows",
         solver=solver("rotorabs.studies.identify_s5_root"),
     log:
@@ -165,3 +173,26 @@ rule s5_identify_root:
 
 
 S5_TARGETS = [*S5_DATA.values()]
+
+
+rule s5_cross_validate_root:
+    """The same structural-root identification on the other split: the rows the scenario's r0 was fitted to, tested."""
+    input:
+        rotor=ROTORS["bo105"],
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        S5_DATA["root_cross_validation"],
+    params:
+        function="rotorabs.studies.identify_s5_root.study",
+        kwargs=plain({**S5_ROOT_IDENTIFICATION, "split_name": S5["root_identification"]["cross_validation_split"]}),
+        title="S5 Table 5-3 elastic column, cross-validation: structural root identified on the other split of rows",
+        solver=solver("rotorabs.studies.identify_s5_root"),
+    log:
+        "results/logs/s5_cross_validate_root.log",
+    benchmark:
+        "results/benchmarks/s5_cross_validate_root.tsv"
+    priority: BEFORE_FIGURES
+    conda:
+        ENV
+    script:
+        "../scripts/compute_dataset.py"

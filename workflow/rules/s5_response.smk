@@ -206,6 +206,7 @@ rule s5_tables:
         table_5_6=S5_DATA["table_5-6"],
         root_offset=S5_DATA["root_offset"],
         root_identification=S5_DATA["root_identification"],
+        root_cross_validation=S5_DATA["root_cross_validation"],
         rigid=RIGID_TABLE_5_3,
         **{k: S5R_DATA[k] for k in ("bo105_trim", "hart1_trim", "bo105_sweep", "hart1_sweep")},
         thesis_claims=THESIS_CLAIMS,

@@ -10,10 +10,14 @@ SCENARIO_COUNTS = "results/tables/scorecard_scenarios_counts.csv"
 # the datasets of the scenario file's explained entries (counter-examples), inputs evidence_<i>
 SCENARIO_EVIDENCE = {f"evidence_{i}": entry["dataset"]
                      for i, entry in enumerate(SCENARIOS["reconciled"].explained)} if "reconciled" in SCENARIOS else {}
+# the datasets of the identified inputs' cross-validations, inputs cross_validation_<i> (i: the input's index)
+SCENARIO_CROSS_VALIDATION = {f"cross_validation_{i}": entry["cross_validation"]["dataset"]
+                             for i, entry in enumerate(SCENARIOS["reconciled"].identified)
+                             if "cross_validation" in entry} if "reconciled" in SCENARIOS else {}
 SCENARIO_ARGS = {"thesis_claims": "thesis_claims", "scenario_file": "reconciled_file",
                  **{study: study for study in REPORT_CLAIMS},
                  **{f"reconciled_{study}": f"reconciled_{study}" for study in REPORT_CLAIMS},
-                 **{key: key for key in SCENARIO_EVIDENCE}}
+                 **{key: key for key in SCENARIO_EVIDENCE}, **{key: key for key in SCENARIO_CROSS_VALIDATION}}
 COUNTEREXAMPLES = "results/tables/s6_s7_counterexamples.csv"
 SCENARIO_TABLES = [
     table("rotorabs.report.scenario_scorecard_frame", SCENARIO_SCORECARD, kwargs={"scenario": "reconciled"},
@@ -34,6 +38,7 @@ if "reconciled" in SCENARIOS:
             **REPORT_CLAIMS,
             **{f"reconciled_{study}": path for study, path in scenario_claims("reconciled").items()},
             **SCENARIO_EVIDENCE,
+            **SCENARIO_CROSS_VALIDATION,
             s6_kink=S6_KINK_COUNTEREXAMPLE,
             s7_damper=S7_DAMPER_COUNTEREXAMPLE,
             thesis_claims=THESIS_CLAIMS,

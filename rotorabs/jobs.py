@@ -1,4 +1,6 @@
-"""What a workflow job does, as plain functions: call a study, write its dataset, table or figures.
+"""What a workflow job does, as plain functions: call a study, write its dataset or tables; the log every job
+writes. (The figure job is :mod:`rotorabs.figures.jobs`, the publish job :func:`rotorabs.publish.publish_job`:
+kept out of here, so that a compute job's code hash does not cover the figure or publishing code.)
 
 The Snakemake scripts in ``workflow/scripts`` are thin: they pass ``snakemake.input``,
 ``snakemake.params`` and ``snakemake.output`` to these functions. Nothing here knows about
@@ -21,7 +23,6 @@ import xarray as xr
 
 from rotorabs.datasets import finalize, open_dataset, write_netcdf, write_text
 from rotorabs.failures import SolverFailure, describe
-from rotorabs.progress import Progress
 
 RANGE_KEYS = {"start", "stop", "num"}
 
@@ -129,30 +130,3 @@ def write_tables(tables: list, inputs: dict, outputs: list | None = None):
     for t in tables:
         frame = resolve(t["function"])(**{p: loaded[name] for p, name in t["args"].items()}, **t["kwargs"])
         write_frame(frame, next(files), next(files) if t.get("md") else None, t.get("caption", ""))
-
-
-def make_figures(module: str, numbers: list, inputs: dict, out_dir, formats=("png", "pdf"), dpi=150):
-    """Draw figures ``numbers`` with ``<module>.draw(datasets, number)`` into ``out_dir`` as
-    ``fig_<number>.<format>`` for each of ``formats``."""
-    from rotorabs.figures.style import save_figure
-
-    draw = resolve(f"{module}.draw")
-    datasets = load_inputs(inputs)
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    progress = Progress(len(numbers), "figure")
-    for number in numbers:
-        save_figure(draw(datasets, number), out_dir / f"fig_{number}", formats=formats, dpi=dpi)
-        progress.step(number)
-
-
-def publish(datasets: list, extras: list, out_dir, metadata: dict):
-    """Assemble the publishable bundle (see :mod:`rotorabs.publish`) with the ``publish`` config section."""
-    from rotorabs import __version__
-    from rotorabs import publish as bundle
-
-    files, problems = bundle.assemble(datasets, extras, out_dir, metadata, __version__)
-    log = logging.getLogger("rotorabs.job")
-    log.info("published %d files to %s", len(files), out_dir)
-    for problem in problems:
-        log.warning("not ready to deposit: %s", problem)

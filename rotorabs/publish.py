@@ -16,6 +16,7 @@ import gzip
 import hashlib
 import io
 import json
+import logging
 import re
 import shutil
 import tarfile
@@ -249,3 +250,15 @@ def assemble(datasets: list, extras: list, out_dir, publish: dict, version: str)
     members.append("MANIFEST.sha256")
     _deterministic_archive(out, members, out / ARCHIVE)
     return [out / m for m in members] + [out / ARCHIVE], deposit_problems(meta)
+
+
+def publish_job(datasets: list, extras: list, out_dir, metadata: dict):
+    """The publish job: :func:`assemble` with the ``publish`` config section as ``metadata`` and the package
+    version; logs what it wrote and each reason the bundle is not yet ready to deposit."""
+    from rotorabs import __version__
+
+    files, problems = assemble(datasets, extras, out_dir, metadata, __version__)
+    log = logging.getLogger("rotorabs.job")
+    log.info("published %d files to %s", len(files), out_dir)
+    for problem in problems:
+        log.warning("not ready to deposit: %s", problem)

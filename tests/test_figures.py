@@ -16,6 +16,7 @@ from drawing import drawn
 from matplotlib.contour import QuadContourSet
 from matplotlib.patches import Rectangle
 
+from rotorabs.figures import style
 from rotorabs.figures.style import save_figure
 from rotorabs.studies import (
     beyond_articulated,
@@ -223,6 +224,47 @@ def _each(family, datasets, check):
     for number in module.FIGURES:
         with drawn(module, datasets, number) as fig:
             check(fig, module.FIGURES[number], number)
+
+
+# ---------------------------------------------------------------- figures reused within a family
+REUSING = [f for f in FAMILIES if getattr(_module(f), "subplots", None) is style.subplots]
+"""The families whose figures come from :func:`rotorabs.figures.style.subplots` (one figure per layout, reused)."""
+
+
+@pytest.mark.parametrize("family", REUSING)
+def test_a_reused_figure_is_byte_for_byte_the_figure_drawn_fresh(family, request, tmp_path):
+    """Drawn one after another on the reused figure (as the figure job does), each figure's PNG equals the one
+    drawn on a new figure: nothing a figure draws or sets carries over to the next. The first three and the
+    last three figures of the family (its different kinds, e.g. BO-105 then HART I)."""
+    datasets = request.getfixturevalue(FIXTURE_OF[family.split("_")[0]])
+    module = _module(family)
+    numbers = list(module.FIGURES)
+    numbers = numbers[:3] + numbers[3:][-3:]
+
+    def png(fig, name):
+        return save_figure(fig, tmp_path / name, formats=("png",))[0].read_bytes()
+
+    style.release_figures()
+    figures, reused = [], []
+    for i, n in enumerate(numbers):
+        fig = module.draw(datasets, n)
+        figures.append(id(fig))
+        reused.append(png(fig, f"reused_{i}"))
+    assert len(set(figures)) < len(numbers)  # the pool was used
+    for i, n in enumerate(numbers):
+        style.release_figures()
+        assert png(module.draw(datasets, n), f"fresh_{i}") == reused[i], f"{family} figure {n}"
+    style.release_figures()
+
+
+def test_the_pool_hands_out_a_new_figure_while_one_is_in_use():
+    """Two figures of one layout drawn before either is saved are two figures; the pool keeps one."""
+    style.release_figures()
+    first, _ = style.subplots(figsize=(2.0, 2.0))
+    second, _ = style.subplots(figsize=(2.0, 2.0))
+    assert first is not second
+    plt.close(first)  # the pool keeps the second
+    style.release_figures()
 
 
 # ---------------------------------------------------------------- numbering
@@ -737,6 +779,8 @@ def test_s7_energy(chapters67):
 
 # ---------------------------------------------------------------- saving
 def test_save_figure_formats_and_identical_bytes(chapter2, tmp_path):
+    style.release_figures()
+    plt.close("all")
     draw = _module("s2_frf").draw
     first = save_figure(draw(chapter2, "2-15"), tmp_path / "a" / "fig_2-15")
     assert first == [tmp_path / "a" / "fig_2-15.png", tmp_path / "a" / "fig_2-15.pdf"]
@@ -745,7 +789,11 @@ def test_save_figure_formats_and_identical_bytes(chapter2, tmp_path):
     assert [p.name for p in second] == ["fig_2-15.pdf", "fig_2-15.png"]
     for p in first:
         assert p.read_bytes() == (tmp_path / "b" / p.name).read_bytes(), p.name
-    assert not plt.get_fignums()  # closed
+    assert len(plt.get_fignums()) == 1  # the family's figure of this layout, kept open for the next one
+    style.release_figures()
+    assert not plt.get_fignums()
+    save_figure(plt.figure(figsize=(2.0, 2.0)), tmp_path / "e" / "plain", formats=("png",))
+    assert not plt.get_fignums()  # a figure not from style.subplots is closed once saved
     assert not [p for p in tmp_path.rglob("*") if ".part" in p.name]  # atomic: no temporary left
     (only,) = save_figure(draw(chapter2, "2-13"), tmp_path / "c" / "fig_2-13", formats=("png",), dpi=50)
     from PIL import Image
@@ -805,7 +853,8 @@ def test_a_figure_job_reports_progress_on_the_console_and_logs_with_timestamps(c
     import re as regex
 
     from rotorabs.datasets import write_netcdf
-    from rotorabs.jobs import make_figures, start_log
+    from rotorabs.figures.jobs import make_figures
+    from rotorabs.jobs import start_log
 
     write_netcdf(chapter2["frf"], tmp_path / "frf.nc")
     start_log(tmp_path / "logs" / "figures_s2_frf.log")

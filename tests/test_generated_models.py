@@ -132,7 +132,7 @@ def test_runtime_modules_do_not_import_sympy():
     code = """
 import importlib, pkgutil, sys
 import rotorabs.figures, rotorabs.models, rotorabs.studies
-names = ["rotorabs.jobs", "rotorabs.report", "rotorabs.publish"]
+names = ["rotorabs.jobs", "rotorabs.report", "rotorabs.publish", "rotorabs.figures.jobs"]
 for package in (rotorabs.studies, rotorabs.figures, rotorabs.models):
     names += [m.name for m in pkgutil.walk_packages(package.__path__, package.__name__ + ".")]
 for name in names:

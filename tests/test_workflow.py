@@ -334,6 +334,16 @@ def test_editing_the_job_layer_reruns_every_job_it_runs(checkout, tmp_path):
     assert {"s2_modal", "s3_sweep", "s5_bo105_trim", "s6_nonlinear_spring", "figures", "report", "publish"} <= set(plan)
 
 
+def test_editing_the_shared_figure_style_reruns_the_figures_and_not_the_studies(checkout, tmp_path):
+    edited = tmp_path / "style"
+    shutil.copytree(checkout, edited, symlinks=True)
+    style = edited / "rotorabs/figures/style.py"
+    style.write_text(style.read_text() + "\n# an edit\n")
+    plan = planned_jobs(snakemake(edited, "-n"))
+    assert "figures" in plan and "report" in plan
+    assert not {"s2_modal", "s3_sweep", "s5_bo105_trim", "s6_nonlinear_spring", "s2_tables", "scorecard"} & set(plan)
+
+
 def test_the_next_run_removes_temporary_files_of_killed_jobs(checkout, tmp_path):
     """A job killed (SIGKILL) while writing leaves its temporary and no output: the next run reruns it
     and, when it starts, removes every stale temporary under results/ (also of jobs that completed)."""

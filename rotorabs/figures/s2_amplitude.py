@@ -6,9 +6,7 @@ dataset (``absorber_per_lag`` in %R per degree of lag), one figure per ``(a, zet
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
-
-from rotorabs.figures.style import A_ZETA_CASES, case_title, figure_spec, layout, series_colours
+from rotorabs.figures.style import A_ZETA_CASES, case_title, figure_spec, layout, series_colours, subplots
 
 FIGURES = {f"2-{16 + k}": {"a": a, "zeta_a": z} for k, (a, z) in enumerate(A_ZETA_CASES)}
 """Thesis figure number -> ``{"a", "zeta_a"}`` of the case drawn."""
@@ -22,7 +20,7 @@ def amplitude_figure(amplitude, zeta_a, a):
     curves coincide, as in the thesis; otherwise one curve per ``alpha_m``.
     """
     ds = amplitude.sel(a=a, zeta_a=zeta_a)
-    fig, ax = plt.subplots(figsize=(6.0, 4.0))
+    fig, ax = subplots(figsize=(6.0, 4.0))
     x = ds["alpha_f"].values
     ratio = ds["absorber_per_lag"]
     spread = float((ratio.max("alpha_m") - ratio.min("alpha_m")).max()) if "alpha_m" in ratio.dims else 0.0

@@ -6,9 +6,7 @@ in /rev; lag amplitude per unit lag forcing, absorber amplitude in %R per degree
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
-
-from rotorabs.figures.style import case_title, figure_spec, layout
+from rotorabs.figures.style import case_title, figure_spec, layout, subplots
 
 FIGURES = {
     "2-13": {"kind": "frf_lag"},
@@ -41,7 +39,7 @@ def _finish_frf(fig, ax, xlim, ylabel, title, frf):
 
 def frf_lag_figure(frf, ymax=10.0):
     """Fig 2-13: lag FRF magnitude with and without the absorber (``alpha_m = 0``)."""
-    fig, ax = plt.subplots(figsize=(6.0, 4.0))
+    fig, ax = subplots(figsize=(6.0, 4.0))
     f = frf["frequency"].values
     for am in frf["alpha_m"].values:
         label = "Undamped case (no absorber)" if am == 0 else rf"With absorber ($\alpha_m$ = {am:g})"
@@ -59,7 +57,7 @@ def frf_lag_figure(frf, ymax=10.0):
 def frf_amplitudes_figure(frf, frequency_range=(0.0, 1.5)):
     """Fig 2-14: absorber and lag FRF magnitudes with the absorber (0-1.5 /rev as in the thesis)."""
     case = frf.sel(alpha_m=_absorber_mass(frf))
-    fig, ax = plt.subplots(figsize=(6.0, 4.0))
+    fig, ax = subplots(figsize=(6.0, 4.0))
     f = frf["frequency"].values
     ax.plot(f, case["absorber_amplitude"], label=r"absorber, $x_0/F_0$")
     ax.plot(f, case["lag_amplitude"], label=r"blade lag, $\zeta_0/F_0$")
@@ -70,7 +68,7 @@ def frf_amplitudes_figure(frf, frequency_range=(0.0, 1.5)):
 def frf_ratio_figure(frf, frequency_range=(0.5, 1.5)):
     """Fig 2-15: absorber amplitude in %R per degree of lag vs frequency, 1/rev marked."""
     case = frf.sel(alpha_m=_absorber_mass(frf)).sel(frequency=slice(*frequency_range))
-    fig, ax = plt.subplots(figsize=(6.0, 4.0))
+    fig, ax = subplots(figsize=(6.0, 4.0))
     ratio = case["absorber_per_lag"]
     ax.plot(case["frequency"].values, ratio, label=r"$x_0/\zeta_0$")
     at_1rev = float(ratio.interp(frequency=1.0))

@@ -6,8 +6,6 @@ as a fraction of critical, frequency in /rev, all nondimensional), one figure pe
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
-
 from rotorabs.figures.style import (
     A_ZETA_CASES,
     broken_at,
@@ -17,6 +15,7 @@ from rotorabs.figures.style import (
     layout,
     panel_label,
     series_colours,
+    subplots,
 )
 
 FIGURES = {f"2-{4 + k}": {"a": a, "zeta_a": z} for k, (a, z) in enumerate(A_ZETA_CASES)}
@@ -29,7 +28,7 @@ def modal_figure(modal, a, zeta_a):
     One curve per ``alpha_m`` for the lag mode (solid) and the absorber mode (dashed).
     """
     ds = modal.sel(a=a, zeta_a=zeta_a)
-    fig, (ax_d, ax_f) = plt.subplots(2, 1, figsize=(6.0, 7.5), sharex=True)
+    fig, (ax_d, ax_f) = subplots(2, 1, figsize=(6.0, 7.5), sharex=True)
     colours = series_colours(ds.sizes["alpha_m"])
     x = ds["alpha_f"].values
     for colour, am in zip(colours, ds["alpha_m"].values):

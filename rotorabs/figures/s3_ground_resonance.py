@@ -8,9 +8,7 @@ baseline (black, as in the thesis).
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
-
-from rotorabs.figures.style import case_title, figure_spec, layout, panel_label
+from rotorabs.figures.style import case_title, figure_spec, layout, panel_label, subplots
 
 _CASES = [(a, z, m) for z in (0.3, 0.5) for a in (0.3, 0.5, 0.7) for m in (0.01, 0.03, 0.05)]
 FIGURES = {"3-3": {"kind": "baseline"},
@@ -28,7 +26,7 @@ CASE_RANGES = {"rpm": (500.0, 1000.0), "frequency": (0.0, 15.0), "decay": (-0.5,
 
 
 def _panels(title):
-    fig, (ax_f, ax_d) = plt.subplots(2, 1, figsize=(6.5, 8.0), sharex=True)
+    fig, (ax_f, ax_d) = subplots(2, 1, figsize=(6.5, 8.0), sharex=True)
     fig.suptitle(title)
     return fig, ax_f, ax_d
 

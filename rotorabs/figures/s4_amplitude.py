@@ -7,10 +7,8 @@ chord per degree), one figure per ``(a, zeta_a)``.
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
-
 from rotorabs.figures.s4_style import COLOURS, series
-from rotorabs.figures.style import case_title, figure_spec, layout, panel_label
+from rotorabs.figures.style import case_title, figure_spec, layout, panel_label, subplots
 
 FIGURES = series(15)
 """Thesis figure number -> ``{"a", "zeta_a"}`` of the case drawn."""
@@ -28,7 +26,7 @@ def amplitude_figure(ds, a, zeta_a):
     x = case["alpha_f"].values
     radial = case["absorber_per_lag"].sel(absorber="radial")
     chordwise = case["absorber_per_lag"].sel(absorber="chordwise")
-    fig, (ax_a, ax_b) = plt.subplots(2, 1, figsize=(6.5, 8.0), sharex=True)
+    fig, (ax_a, ax_b) = subplots(2, 1, figsize=(6.5, 8.0), sharex=True)
     c_r, c_c = COLOURS["radial"](0.8), COLOURS["chordwise"](0.8)
     ax_a.plot(x, radial, color=c_r, label="Radial")
     ax_a.plot(x, chordwise, "--", color=c_c, label="Chordwise")

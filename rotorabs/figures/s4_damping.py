@@ -6,11 +6,10 @@ ratio as a fraction of critical, frequency in /rev; nondimensional), one figure 
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
 import numpy as np
 
 from rotorabs.figures.s4_style import COLOURS, series
-from rotorabs.figures.style import broken_at, case_title, figure_spec, label_swaps, layout
+from rotorabs.figures.style import broken_at, case_title, figure_spec, label_swaps, layout, subplots
 
 FIGURES = series(3)
 """Thesis figure number -> ``{"a", "zeta_a"}`` of the case drawn."""
@@ -29,7 +28,7 @@ def damping_figure(ds, a, zeta_a):
     x = case["alpha_f"].values
     masses = case["alpha_m"].values
     shades = np.linspace(0.45, 1.0, masses.size)
-    fig, ax = plt.subplots(figsize=(6.5, 4.8))
+    fig, ax = subplots(figsize=(6.5, 4.8))
     for absorber in case["absorber"].values:
         for shade, am in zip(shades, masses, strict=True):
             colour = COLOURS[absorber](shade)

@@ -7,10 +7,8 @@ Drawn from ``datasets = {"bo105_sweep", "hart1_sweep"}`` (the one the figure nee
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
-
 from rotorabs.figures import s5_response_style as rs
-from rotorabs.figures.style import figure_spec, finish
+from rotorabs.figures.style import figure_spec, finish, subplots
 
 FIGURES = rs.view_figures("absorber")
 """Thesis figure number -> dataset key, (a, zeta_a), title."""
@@ -19,7 +17,7 @@ FIGURES = rs.view_figures("absorber")
 def absorber_figure(ds, spec):
     """Absorber position (static offset + dynamic) over the azimuth, one curve per nonzero alpha_m."""
     case = rs.case(ds, spec)
-    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    fig, ax = subplots(figsize=(6.5, 4.2))
     psi = case["psi"].values
     for m in case["alpha_m"].values[1:]:
         c = case.sel(alpha_m=m)

@@ -7,12 +7,11 @@ Bars of Fx, Fy, Fz (lbf, ``hub_forces``) and Mx, My, Mz (ft-lbf, ``hub_moments``
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
 import numpy as np
 
 from rotorabs.datasets import side_by_side
 from rotorabs.figures import s5_response_style as rs
-from rotorabs.figures.style import figure_spec, finish
+from rotorabs.figures.style import figure_spec, finish, subplots
 
 FIGURES = rs.view_figures("hub")
 """Thesis figure number -> harmonic (``quantity``: 0 or 4), dataset key, (a, zeta_a), title."""
@@ -22,7 +21,7 @@ def hub_figure(ds, spec):
     """Hub load harmonic ``spec["quantity"]`` per component, one bar per alpha_m (baseline first)."""
     case = rs.case(ds, spec)
     harmonic = spec["quantity"]
-    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    fig, ax = subplots(figsize=(6.5, 4.2))
     loads = side_by_side(case, ["hub_forces", "hub_moments"], "component")  # lbf and ft lbf, as the thesis
     comps = list(loads["component"].values)
     masses = case["alpha_m"].values

@@ -7,10 +7,8 @@ forces in lbf, moments in ft-lbf; see :mod:`rotorabs.figures.s5_response_style`)
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
-
 from rotorabs.figures import s5_response_style as rs
-from rotorabs.figures.style import figure_spec, finish
+from rotorabs.figures.style import figure_spec, finish, subplots
 
 FIGURES = rs.view_figures("root")
 """Thesis figure number -> load (``quantity``), dataset key, (a, zeta_a), title."""
@@ -20,7 +18,7 @@ def root_figure(ds, spec):
     """Root load ``spec["quantity"]`` over the azimuth, baseline and one curve per alpha_m."""
     case = rs.case(ds, spec)
     q = spec["quantity"]
-    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    fig, ax = subplots(figsize=(6.5, 4.2))
     psi = case["psi"].values
     for m in case["alpha_m"].values:
         x, y = rs.closed(psi, case[f"root_{q}"].sel(alpha_m=m).values)

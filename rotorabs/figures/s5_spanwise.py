@@ -7,10 +7,8 @@ Three loads: drag, vertical and radial shear (lbf) vs ``r/R``, four panels at ps
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
-
 from rotorabs.figures import s5_response_style as rs
-from rotorabs.figures.style import figure_spec, layout
+from rotorabs.figures.style import figure_spec, layout, subplots
 
 FIGURES = rs.view_figures("spanwise")
 """Thesis figure number -> load (``quantity``), dataset key, (a, zeta_a), title."""
@@ -20,7 +18,7 @@ def spanwise_figure(ds, spec):
     """Spanwise load ``spec["quantity"]`` at the four azimuths, baseline and one curve per alpha_m."""
     case = rs.case(ds, spec)
     q = spec["quantity"]
-    fig, axes = plt.subplots(2, 2, figsize=(8.0, 6.0), sharex=True)
+    fig, axes = subplots(2, 2, figsize=(8.0, 6.0), sharex=True)
     r = case["r"].values
     for ax, az in zip(axes.ravel(), rs.SPAN_AZIMUTHS):
         c = case.sel(psi=az, method="nearest")

@@ -6,10 +6,8 @@ Drawn from ``datasets = {"bo105_sweep", "hart1_sweep"}`` (the one the figure nee
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
-
 from rotorabs.figures import s5_response_style as rs
-from rotorabs.figures.style import figure_spec, layout
+from rotorabs.figures.style import figure_spec, layout, subplots
 
 FIGURES = rs.view_figures("tip")
 """Thesis figure number -> dataset key, (a, zeta_a), title."""
@@ -18,7 +16,7 @@ FIGURES = rs.view_figures("tip")
 def tip_figure(ds, spec):
     """Tip flap (thick) and lag (thin) responses over the azimuth, baseline and one curve per alpha_m."""
     case = rs.case(ds, spec)
-    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    fig, ax = subplots(figsize=(6.5, 4.2))
     psi = case["psi"].values
     for m in case["alpha_m"].values:
         c = case.sel(alpha_m=m)

@@ -8,10 +8,8 @@ the absorber; loads nondimensional (see :mod:`rotorabs.figures.se_style`).
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
-
 from rotorabs.figures import se_style
-from rotorabs.figures.style import figure_spec
+from rotorabs.figures.style import figure_spec, subplots
 
 FIGURES = {
     "E-4": {"kind": "mode_shapes", "title": "First three lag mode shapes"},
@@ -45,7 +43,7 @@ _METHOD = {"force_summation": ("force summation", None), "reaction_force": ("rea
 
 def mode_shape_figure(ds, title):
     """Fig E-4: first three lag mode shapes (unit tip deflection), without and with the absorber."""
-    fig, ax = plt.subplots(figsize=(6.0, 4.0))
+    fig, ax = subplots(figsize=(6.0, 4.0))
     r = ds["r"].values
     for c, (label, ls, _) in _CONFIG.items():
         for i, mode in enumerate(ds["mode"].values):
@@ -60,7 +58,7 @@ def mode_shape_figure(ds, title):
 
 def tip_figure(ds, title):
     """Fig E-5: tip lag response (cm) with and without the absorber."""
-    fig, ax = plt.subplots(figsize=(6.0, 4.0))
+    fig, ax = subplots(figsize=(6.0, 4.0))
     psi = ds["psi"].values
     for c, (label, ls, color) in _CONFIG.items():
         ax.plot(psi, 100.0 * ds["tip_response"].sel(configuration=c), ls=ls, color=color, lw=1.6, label=label)
@@ -71,7 +69,7 @@ def tip_figure(ds, title):
 
 def tip_absorber_figure(ds, title):
     """Fig E-6: tip response and absorber position ``x_s + x`` (cm), with the absorber."""
-    fig, ax = plt.subplots(figsize=(6.0, 4.0))
+    fig, ax = subplots(figsize=(6.0, 4.0))
     psi = ds["psi"].values
     w = ds.sel(configuration="with_absorber")
     ax.plot(psi, 100.0 * w["tip_response"], "-", color="C0", lw=1.6, label="Blade tip response")
@@ -84,7 +82,7 @@ def tip_absorber_figure(ds, title):
 
 def root_figure(ds, variable, ylabel, title):
     """Figs E-7, E-8: a root load by the three methods, with and without the absorber."""
-    fig, ax = plt.subplots(figsize=(6.0, 4.0))
+    fig, ax = subplots(figsize=(6.0, 4.0))
     psi = ds["psi"].values
     for c, (label, ls, color) in _CONFIG.items():
         for m, (mlabel, marker) in _METHOD.items():
@@ -101,7 +99,7 @@ def root_figure(ds, variable, ylabel, title):
 
 def azimuth_figure(ds, variable, ylabel, title):
     """Figs E-9, E-13, E-14: a load over the azimuth with and without the absorber."""
-    fig, ax = plt.subplots(figsize=(6.0, 4.0))
+    fig, ax = subplots(figsize=(6.0, 4.0))
     psi = ds["psi"].values
     for c, (label, ls, color) in _CONFIG.items():
         ax.plot(psi, ds[variable].sel(configuration=c), ls=ls, color=color, lw=1.6, label=label)
@@ -112,7 +110,7 @@ def azimuth_figure(ds, variable, ylabel, title):
 
 def radial_figure(ds, variable, ylabel, title):
     """Figs E-10 ... E-12: radial distributions at psi = 0 and 180 deg, with and without the absorber."""
-    fig, ax = plt.subplots(figsize=(6.0, 4.0))
+    fig, ax = subplots(figsize=(6.0, 4.0))
     r = ds["r"].values
     markers = {0.0: None, 180.0: "o"}
     for c, (label, ls, color) in _CONFIG.items():

@@ -68,6 +68,66 @@ def _write_pdf(fig, path, dpi):
 _SAVE = {"png": _write_png, "pdf": _write_pdf}
 
 
+_POOL = {}
+"""Figures of :func:`subplots` by their layout arguments: one per layout in a process, handed out again."""
+
+
+def subplots(nrows=1, ncols=1, **kwargs):
+    """``plt.subplots(nrows, ncols, **kwargs)`` for a family's figures, drawn one after another: the figure of
+    these arguments is built once per process and, once :func:`save_figure` has written it, handed out again
+    emptied (:func:`_emptied`) instead of being closed; a new one is built while it is in use or after it was
+    closed. The axes and their pools of tick artists are then not built again for every figure, about a third
+    of drawing one. What a figure draws must not depend on the ones before it: ``tests/test_figures.py``
+    checks that a figure drawn after others is byte for byte the one drawn on a fresh figure."""
+    key = (nrows, ncols, repr(sorted(kwargs.items())))
+    if key in _POOL and _POOL[key][0].get_label() != "in use" and plt.fignum_exists(_POOL[key][0].number):
+        fig, axes = _POOL[key]
+        _emptied(fig, axes)
+    else:
+        fig, axes = plt.subplots(nrows, ncols, **kwargs)
+        _POOL[key] = fig, axes
+    fig.set_label("in use")
+    return fig, axes
+
+
+def release_figures():
+    """Close the figures :func:`subplots` keeps for reuse (e.g. at the end of a long interactive session)."""
+    for fig, _ in _POOL.values():
+        plt.close(fig)
+    _POOL.clear()
+
+
+def _emptied(fig, axes):
+    """``fig`` as :func:`subplots` first made it with ``axes``: axes added since (twins) removed, every artist
+    a figure added removed, titles, axis labels and the suptitle cleared, autoscaling on, data limits reset."""
+    own = set(np.atleast_1d(axes).ravel())
+    for ax in [ax for ax in fig.axes if ax not in own]:
+        ax.remove()
+    for ax in fig.axes:
+        for artist in [*ax.lines, *ax.collections, *ax.patches, *ax.texts, *ax.images, *ax.tables, *ax.artists]:
+            artist.remove()
+        if ax.legend_ is not None:
+            ax.legend_.remove()
+        ax.containers.clear()  # bar containers: the legend would find their labels
+        ax.set_prop_cycle(None)  # the colour cycle starts again
+        rc = matplotlib.rcParams
+        for loc in ("left", "center", "right"):
+            ax.set_title("", loc=loc, fontsize=rc["axes.titlesize"], fontweight=rc["axes.titleweight"],
+                         color=rc["axes.titlecolor"] if rc["axes.titlecolor"] != "auto" else rc["text.color"])
+        for axis in (ax.xaxis, ax.yaxis):
+            axis.set_label_text("", fontsize=rc["axes.labelsize"], fontweight=rc["axes.labelweight"],
+                                color=rc["axes.labelcolor"])
+        ax.set_xscale("linear")  # and with it the default tick locators and formatters (set_xticks replaces them)
+        ax.set_yscale("linear")
+        ax.relim()
+        ax.set_autoscale_on(True)
+    if fig._suptitle is not None:  # the Text artist (matplotlib exposes only its string)
+        fig._suptitle.remove()
+        fig._suptitle = None
+    for artist in [*fig.texts, *fig.legends]:
+        artist.remove()
+
+
 def save_figure(fig, stem, formats=("png", "pdf"), dpi=150) -> list[Path]:
     """Write ``fig`` as ``<stem>.<ext>`` for each of ``formats`` (``"png"``, ``"pdf"``), then close it.
 
@@ -90,7 +150,10 @@ def save_figure(fig, stem, formats=("png", "pdf"), dpi=150) -> list[Path]:
                 _SAVE[fmt](fig, tmp, dpi)
             paths.append(path)
     finally:
-        plt.close(fig)
+        if any(fig is pooled for pooled, _ in _POOL.values()):
+            fig.set_label("")  # free for the next figure of its layout
+        else:
+            plt.close(fig)
     return paths
 
 

@@ -114,7 +114,7 @@ def family_numbers(wildcards):
 
 
 def family_solver(wildcards):
-    return solver(FIGURE_FAMILIES[wildcards.family]["module"])
+    return solver(FIGURE_FAMILIES[wildcards.family]["module"], "rotorabs.figures.jobs")
 
 
 # ---------------------------------------------------------------- Snakemake's own report (snakemake --report)

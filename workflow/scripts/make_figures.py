@@ -1,6 +1,7 @@
 """Snakemake job: draw one figure family from its datasets into the family's folder."""
 
-from rotorabs.jobs import make_figures, start_log
+from rotorabs.figures.jobs import make_figures
+from rotorabs.jobs import start_log
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 start_log(sm.log[0])

@@ -2,9 +2,10 @@
 
 from pathlib import Path
 
-from rotorabs.jobs import publish, start_log
+from rotorabs.jobs import start_log
+from rotorabs.publish import publish_job
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 start_log(sm.log[0])
-publish(list(sm.input.datasets), list(sm.input.extras), Path(sm.output[-1]).parent,  # the archive's folder
-        sm.params.metadata)
+publish_job(list(sm.input.datasets), list(sm.input.extras), Path(sm.output[-1]).parent,  # the archive's folder
+            sm.params.metadata)

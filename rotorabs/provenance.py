@@ -102,8 +102,10 @@ def config_hash(config) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
+@cache
 def module_file(name: str) -> Path | None:
-    """Source file of rotorabs module ``name`` (found on disk, nothing imported); None if not a module."""
+    """Source file of rotorabs module ``name`` (found on disk, nothing imported); None if not a module.
+    Looked up once per name in a process (planning asks for the same modules for every rule)."""
     parts = name.split(".")[1:]
     base = _ROOT.joinpath(*parts)
     for candidate in (base.with_suffix(".py"), base / "__init__.py"):
@@ -162,5 +164,11 @@ def solver_hash(*modules: str) -> str:
     h = hashlib.sha256()
     for path in solver_sources(*modules):
         h.update(path.relative_to(_ROOT.parent).as_posix().encode())
-        h.update(path.read_bytes())
+        h.update(_source(path))
     return h.hexdigest()
+
+
+@cache
+def _source(path: Path) -> bytes:
+    """The bytes of a source file, read once per process (every rule's hash covers the job layer)."""
+    return path.read_bytes()

@@ -101,8 +101,11 @@ def test_reconciled_scenario_runs_beside_the_stated_one(checkout):
     # the identification jobs ran once, for every scenario: their datasets are not under results/reconciled/
     cited = {m for e in scenarios.identified(scenario_file)
              for m in re.findall(r"results/identification/([\w.-]+\.nc)", e["identified_by"])}
+    crossed = {Path(e["cross_validation"]["dataset"]).name for e in scenarios.identified(scenario_file)
+               if "cross_validation" in e}
+    assert crossed  # the two Table 5-3 fits are cross-validated
     assert {p.name for p in (checkout / "results/identification").iterdir()} == {
-        *cited, *(Path(e["dataset"]).name for e in scenarios.explained(scenario_file))}
+        *cited, *crossed, *(Path(e["dataset"]).name for e in scenarios.explained(scenario_file))}
     assert len(cited) == len(scenarios.identified(scenario_file))  # every identified input cites its dataset
     assert not list((checkout / "results/reconciled").rglob("*identif*.nc"))
     # a study runs again if the overlay changes its section or a rotor file its rules read; else its results

@@ -328,23 +328,24 @@ def test_command_line_values_are_typed_and_merged_key_by_key(checkout):
     assert not {"s3_sweep", "s4_comparison", "s2_table_5_3"} & set(plan)
 
 
-def test_editing_the_job_layer_reruns_every_job_it_runs(checkout, tmp_path):
-    edited = tmp_path / "jobs"
+def planned_after_editing(checkout, tmp_path, source):
+    """What ``snakemake -n`` plans in a copy of the finished checkout with a comment appended to ``source``."""
+    edited = tmp_path / Path(source).stem
     shutil.copytree(checkout, edited, symlinks=True)
-    jobs = edited / "rotorabs/jobs.py"
-    jobs.write_text(jobs.read_text() + "\n# an edit\n")
-    plan = planned_jobs(snakemake(edited, "-n"))
-    assert {"s2_modal", "s3_sweep", "s5_bo105_trim", "s6_nonlinear_spring", "figures", "report", "publish"} <= set(plan)
+    path = edited / source
+    path.write_text(path.read_text() + "\n# an edit\n")
+    return set(planned_jobs(snakemake(edited, "-n")))
+
+
+def test_editing_the_job_layer_reruns_every_job_it_runs(checkout, tmp_path):
+    plan = planned_after_editing(checkout, tmp_path, "rotorabs/jobs.py")
+    assert {"s2_modal", "s3_sweep", "s5_bo105_trim", "s6_nonlinear_spring", "figures", "report", "publish"} <= plan
 
 
 def test_editing_the_shared_figure_style_reruns_the_figures_and_not_the_studies(checkout, tmp_path):
-    edited = tmp_path / "style"
-    shutil.copytree(checkout, edited, symlinks=True)
-    style = edited / "rotorabs/figures/style.py"
-    style.write_text(style.read_text() + "\n# an edit\n")
-    plan = planned_jobs(snakemake(edited, "-n"))
+    plan = planned_after_editing(checkout, tmp_path, "rotorabs/figures/style.py")
     assert "figures" in plan and "report" in plan
-    assert not {"s2_modal", "s3_sweep", "s5_bo105_trim", "s6_nonlinear_spring", "s2_tables", "scorecard"} & set(plan)
+    assert not {"s2_modal", "s3_sweep", "s5_bo105_trim", "s6_nonlinear_spring", "s2_tables", "scorecard"} & plan
 
 
 def test_the_next_run_removes_temporary_files_of_killed_jobs(checkout, tmp_path):

@@ -37,6 +37,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotorabs import linear
 from rotorabs.models import rigid_blade_radial
 
 __all__ = ["TwoDof", "two_dof", "static_stiffness", "tuned_stiffness", "PiecewiseSpring",
@@ -143,9 +144,8 @@ class _Branch:
     def __init__(self, system: TwoDof, stiffness, load):
         K = system.K.copy()
         K[1, 1] += stiffness - system.k_a
-        Minv = np.linalg.inv(system.M)
-        A = np.block([[np.zeros((2, 2)), np.eye(2)], [-Minv @ K, -Minv @ system.C]])
-        c = np.concatenate([np.zeros(2), Minv @ load])
+        A = linear.state_matrix(system.M, system.C, K)
+        c = np.concatenate([np.zeros(2), np.linalg.solve(system.M, load)])
         self.y_eq = -np.linalg.solve(A, c)
         self.rates, self.V = np.linalg.eig(A)
         self.V_inv = np.linalg.inv(self.V)

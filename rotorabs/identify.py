@@ -41,8 +41,7 @@ from decimal import Decimal
 import numpy as np
 import pandas as pd
 import xarray as xr
-from scipy import optimize, stats
-from scipy.stats import qmc
+from scipy import special
 
 from rotorabs.claims import DIFFERS, default_tolerance
 from rotorabs.datasets import variable
@@ -200,9 +199,11 @@ class _Problem:
 
     def fit(self, x0):
         """Bounded least squares (trust-region reflective) of the free parameters from ``x0``."""
+        from scipy.optimize import least_squares  # here: the claims and tables that import this need no fit
+
         lo, hi = self.lower[self.free], self.upper[self.free]
-        return optimize.least_squares(lambda x: self.residuals(x)[0], x0, jac=self.jacobian, bounds=(lo, hi),
-                                      x_scale=hi - lo, method="trf")
+        return least_squares(lambda x: self.residuals(x)[0], x0, jac=self.jacobian, bounds=(lo, hi),
+                             x_scale=hi - lo, method="trf")
 
 
 # ---------------------------------------------------------------- results
@@ -415,7 +416,7 @@ def identify(model: BatchModel, targets: Targets, parameters: Sequence[Parameter
     covariance = _covariance(s, vt, width, scale)
     at_bound = (best.active_mask != 0) | (best.x <= lower + step * width) | (best.x >= upper - step * width)
     profile_values, profile_cost = _profiles(problem, best.x, profile_points)
-    threshold = stats.chi2.ppf(confidence, p)
+    threshold = 2 * special.gammaincinv(p / 2, confidence)  # chi-square quantile, p degrees of freedom
     reasons = (_flat_reasons(parameters, s, vt, scale, max_condition)
                + _minima_reasons(parameters, minima, 2 * (minima_costs - best.cost) / scale, threshold)
                + _bound_reasons(parameters, best.x, at_bound))
@@ -432,6 +433,8 @@ def identify(model: BatchModel, targets: Targets, parameters: Sequence[Parameter
 
 def _starts(parameters, n_starts, sampler, seed) -> np.ndarray:
     """Initial points ``(n, p)``: the initial guesses (if any), then ``n_starts`` sampled in the bounds."""
+    from scipy.stats import qmc  # here: scipy.stats costs 0.5 s at import and only the starts need it
+
     lower = np.array([p.lower for p in parameters])
     upper = np.array([p.upper for p in parameters])
     if sampler == "lhs":
@@ -515,7 +518,7 @@ def _goodness_of_fit(chi2, dof, confidence) -> str:
     """Whether the residuals are consistent with the stated sigma (chi-square test)."""
     if dof <= 0:
         return f"no degrees of freedom left (dof = {dof}); the fit cannot test the model"
-    p_value = stats.chi2.sf(chi2, dof)
+    p_value = special.chdtrc(dof, chi2)  # chi-square survival function
     consistent = p_value >= 1 - confidence
     return (f"chi2/dof = {chi2 / dof:.4g} (dof {dof}, p = {p_value:.3g}): residuals "
             + ("consistent with" if consistent else "larger than") + " the stated uncertainties")

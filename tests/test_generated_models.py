@@ -128,18 +128,27 @@ def test_generated_header_and_imports():
         assert imports in ([], ["import numpy as np"]), path.name
 
 
-def test_runtime_modules_do_not_import_sympy():
+def test_runtime_modules_import_neither_sympy_nor_scipy_stats():
+    """Jobs import only generated code, and no module pays scipy.stats (0.5 s) at import. The thesis'
+    study modules, whose tables and claims jobs import them without fitting anything, do not import
+    scipy.optimize either (the beyond-thesis design modules do: they optimise in every job)."""
     code = """
 import importlib, pkgutil, sys
 import rotorabs.figures, rotorabs.models, rotorabs.studies
 names = ["rotorabs.jobs", "rotorabs.report", "rotorabs.publish", "rotorabs.figures.jobs"]
+thesis = [m.name for m in pkgutil.iter_modules(rotorabs.studies.__path__, "rotorabs.studies.")
+          if not m.name.split(".")[-1].startswith("beyond")]
+for name in names + thesis:
+    importlib.import_module(name)
+    assert "scipy.optimize" not in sys.modules, name
 for package in (rotorabs.studies, rotorabs.figures, rotorabs.models):
     names += [m.name for m in pkgutil.walk_packages(package.__path__, package.__name__ + ".")]
 for name in names:
     importlib.import_module(name)
-    assert "sympy" not in sys.modules, name
-print(len(names))
+    assert "sympy" not in sys.modules and "scipy.stats" not in sys.modules, name
+print(len(thesis), len(names))
 """
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
-    assert int(run.stdout) > 20
+    n_thesis, n_all = map(int, run.stdout.split())
+    assert n_thesis > 10 and n_all > 20

@@ -33,7 +33,6 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import xarray as xr
-from scipy.stats import qmc
 
 from rotorabs import design, linear
 from rotorabs.claims import findings_frame
@@ -378,6 +377,8 @@ def pareto_fronts(thesis_claims, *, stroke_limits=(0.0075, 0.01, 0.0125, 0.015, 
                                  starts={v: thesis[v].to_numpy() for v in VARIABLES}, **solve_options)
     swept["min_damping_ratio"] = swept["objective"]
     front = {k: np.where(swept["feasible"], swept[k], np.nan) for k in PERFORMANCE}
+    from scipy.stats import qmc  # here: scipy.stats costs 0.5 s at import and only this sample needs it
+
     lower, upper = np.array([BOUNDS[v] for v in VARIABLES]).T
     unit = qmc.Sobol(len(VARIABLES), scramble=True, seed=seed).random_base2(n_sample_log2)
     sample = dict(zip(VARIABLES, qmc.scale(unit, lower, upper).T))

@@ -25,7 +25,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import xarray as xr
-from scipy import stats
+from scipy import special
 
 from rotorabs.claims import load_thesis_claims
 from rotorabs.datasets import variable
@@ -195,7 +195,7 @@ def study(thesis_claims, candidates=tuple(CANDIDATES), bounds=None, n_alpha_f: i
                                               "1 if the prediction rounds to the printed value (+-half a digit)")
     ds["validation_chi2"] = variable(chi2, P, "1",
                                      "sum over the validation claims of (difference / rounding sigma)^2")
-    ds["validation_p_value"] = variable(stats.chi2.sf(chi2, int(validation.sum())), P, "1",
+    ds["validation_p_value"] = variable(special.chdtrc(int(validation.sum()), chi2), P, "1",
                                         "chi-square p-value of validation_chi2 (dof: validation claims)")
     consistent = [c for c, pv in zip(candidates, ds["validation_p_value"].values) if c in explained and pv >= 0.05]
     ds.attrs.update(fitted_claims=fit_id, validation_claims=" ".join(c for c in CLAIM_IDS if c != fit_id),

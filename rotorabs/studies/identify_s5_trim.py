@@ -38,8 +38,6 @@ from dataclasses import replace
 import numpy as np
 import pandas as pd
 import xarray as xr
-from scipy.interpolate import CubicSpline
-from scipy.optimize import brentq
 
 from rotorabs.claims import default_tolerance, load_thesis_claims
 from rotorabs.datasets import variable
@@ -73,6 +71,8 @@ def bo105_split() -> Identification:
 
 def _collective_for_thrust(thrust, mu_inf, vehicle):
     """Tail-rotor collective (rad) giving ``thrust`` (main-rotor units) with ``vehicle``'s tail rotor."""
+    from scipy.optimize import brentq  # here, as CubicSpline below: the S5 tables import this module, not fit
+
     return brentq(lambda th: trim.tail_rotor_thrust(th, mu_inf, vehicle) - thrust, -0.5, 1.0, xtol=1e-14)
 
 
@@ -93,6 +93,8 @@ def bo105_models(curve, mu, vehicle):
     splines in ``f_e/A``): ``f_e/A`` rows ``(k, 1)`` -> ``alpha_s`` deg ``(k, 1)``; and, for a given
     ``f_e/A``, a function making ``kappa_tr`` rows ``(k, 1)`` -> ``theta_tr`` deg ``(k, 1)`` (the
     tail-rotor collective giving the trimmed tail-rotor thrust, no re-trim)."""
+    from scipy.interpolate import CubicSpline
+
     fe, values, thrust = curve
     alpha = CubicSpline(fe, values[:, QUANTITIES.index("alpha_s")])
     ttr = CubicSpline(fe, thrust)
@@ -132,6 +134,8 @@ def bo105_study(thesis_claims, mu=0.35, n_elements=6, n_modes=8, n_harmonics=5, 
     factor's upper and lower bound, estimated ``f_e / A``): the computed counter-example when the
     thesis' ``theta_tr`` lies outside it.
     """
+    from scipy.interpolate import CubicSpline
+
     claims = load_thesis_claims(thesis_claims).set_index("id")
     if root_identification is not None:
         if root_offset is not None:

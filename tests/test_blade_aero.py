@@ -127,7 +127,7 @@ def test_section_loads_reduce_to_eq_b8_at_zero_pitch():
     U = rng.uniform(0.1, 1.0, size=(5, 3))
     s = np.zeros((5, 6))
     f = aero.Airfoil(0.1, 5.7, 0.01, 0.3)
-    L, _ = aero.section_loads(U, np.zeros((5, 3, 6)), s, 0.0, f, 2.0)
+    L, _ = aero.section_loads(U, s, 0.0, f, 2.0, gradient=False)
     UR, UT, UP = U.T
     assert np.allclose(L[:, 2], f.c0 * UT**2 - (f.c1 + f.d0) * UP * UT)
     assert np.allclose(L[:, 1], -f.d0 * UT**2 - f.c0 * UP * UT + (f.c1 - f.d2) * UP**2)

@@ -147,46 +147,45 @@ class Flight:
     inflow: object
 
 
-def velocities(x, psi, s, mu, lam, gradient=True):
-    """Oncoming velocities and their gradients with respect to the local states.
+def velocities(x, psi, s, mu, lam):
+    """Oncoming velocities ``U`` ``(..., 3)``, ``(U_R, U_T, U_P)`` by ``Omega R``.
 
-    Parameters
-    ----------
-    x : stations /R; psi : azimuth (rad); s : ``(..., 6)`` local states :data:`STATES`;
-    mu : advance ratio; lam : inflow ratio at ``(x, psi)``. All broadcast.
-
-    Returns
-    -------
-    U : ``(..., 3)`` ``(U_R, U_T, U_P)`` by ``Omega R``; dU : ``(..., 3, 6)`` their gradients
-    (``None`` unless ``gradient``).
+    ``x`` stations /R; ``psi`` azimuth (rad); ``s`` ``(..., 6)`` local states :data:`STATES`; ``mu``
+    advance ratio; ``lam`` inflow ratio at ``(x, psi)``. All broadcast. Their gradients with respect to
+    the states, used by :func:`section_loads`, are ``dU_R = dv``, ``dU_T = v' dv + U_R dv' + dv*``,
+    ``dU_P = w' dv + U_R dw' + dw*``.
     """
     s = np.asarray(s, dtype=float)
     v, vp, vd, w, wp, wd = np.moveaxis(s, -1, 0)
     UR = mu * np.cos(psi) + v
     UT = x + mu * np.sin(psi) + vd + vp * UR
     UP = lam + wd + wp * UR
-    UR, UT, UP = np.broadcast_arrays(UR, UT, UP)
-    if not gradient:
-        return np.stack([UR, UT, UP], axis=-1), None
-    dU = np.zeros(UR.shape + (3, 6))
-    one = np.ones_like(UR)
-    dU[..., 0, 0] = one
-    dU[..., 1, 0] = vp
-    dU[..., 1, 1] = UR
-    dU[..., 1, 2] = one
-    dU[..., 2, 0] = wp
-    dU[..., 2, 4] = UR
-    dU[..., 2, 5] = one
-    return np.stack([UR, UT, UP], axis=-1), dU
+    return np.stack(np.broadcast_arrays(UR, UT, UP), axis=-1)
 
 
-def section_loads(U, dU, s, theta, airfoil, factor):
+def _state_gradient(g, UR, vp, wp):
+    """``d/ds`` ``(..., r, 6)`` of ``r`` functions of ``(U_R, U_T, U_P)`` with partials ``g`` ``(..., r, 3)``, by the
+    chain rule through the gradients of :func:`velocities` (states :data:`STATES`: v, v', v*, w, w', w*);
+    ``UR, vp, wp`` ``(...)``."""
+    gR, gT, gP = np.moveaxis(g, -1, 0)
+    UR, vp, wp = UR[..., None], vp[..., None], wp[..., None]
+    out = np.empty(gT.shape + (6,))
+    out[..., 0] = gR + gT * vp + gP * wp
+    out[..., 1] = gT * UR
+    out[..., 2] = gT
+    out[..., 3] = 0.0
+    out[..., 4] = gP * UR
+    out[..., 5] = gP
+    return out
+
+
+def section_loads(U, s, theta, airfoil, factor, gradient=True):
     """Section airloads in the undeformed frame and their gradients.
 
     Parameters
     ----------
-    U, dU : from :func:`velocities` (``dU = None``: no gradients); s : ``(..., 6)`` local
-    states; theta : pitch (rad); airfoil : Airfoil; factor : ``rho c R / m0``.
+    U : from :func:`velocities`; s : ``(..., 6)`` local states; theta : pitch (rad); airfoil : Airfoil;
+    factor : ``rho c R / m0``; gradient : also return the gradients.
 
     Returns
     -------
@@ -204,16 +203,16 @@ def section_loads(U, dU, s, theta, airfoil, factor):
     vp = s[..., 1]
     wp = s[..., 4]
     L = np.stack([Fx - vp * Fy - wp * Fz, Fy + vp * Fx, Fz + wp * Fx], axis=-1)
-    if dU is None:
+    if not gradient:
         return L, None
-    # partial derivatives with respect to (U_R, U_T, U_P)
-    gz = np.stack([0.0 * UR, h * (2 * A * UT - (c1 + d0) * UP), -h * (c1 + d0) * UT], axis=-1)
-    gy = np.stack([0.0 * UR, -h * (A * UP + 2 * d0 * UT + 2 * d2 * theta * ang),
-                   -h * (A * UT - 2 * c1 * UP - 2 * d2 * ang)], axis=-1)
-    gx = np.stack([-h * d0 * UT, -h * d0 * UR, 0.0 * UR], axis=-1)
-    dFz = np.einsum("...k,...kj->...j", gz, dU)
-    dFy = np.einsum("...k,...kj->...j", gy, dU)
-    dFx = np.einsum("...k,...kj->...j", gx, dU)
+    # partial derivatives of (F_x, F_y, F_z) with respect to (U_R, U_T, U_P)
+    g = np.zeros(UT.shape + (3, 3))
+    g[..., 0, 0], g[..., 0, 1] = -h * d0 * UT, -h * d0 * UR
+    g[..., 1, 1] = -h * (A * UP + 2 * d0 * UT + 2 * d2 * theta * ang)
+    g[..., 1, 2] = -h * (A * UT - 2 * c1 * UP - 2 * d2 * ang)
+    g[..., 2, 1], g[..., 2, 2] = h * (2 * A * UT - (c1 + d0) * UP), -h * (c1 + d0) * UT
+    dF = _state_gradient(g, UR, vp, wp)
+    dFx, dFy, dFz = dF[..., 0, :], dF[..., 1, :], dF[..., 2, :]
     dLu = dFx - vp[..., None] * dFy - wp[..., None] * dFz
     dLu[..., 1] -= Fy
     dLu[..., 4] -= Fz
@@ -296,9 +295,9 @@ class StripAero:
         s = self.states(q, qd)
         P = psi[:, None]
         lam = flight.inflow(self.x, P)
-        U, dU = velocities(self.x, P, s, flight.mu, lam, gradient)
+        U = velocities(self.x, P, s, flight.mu, lam)
         theta = controls.pitch(self.twist, psi)
-        L, dL = section_loads(U, dU, s, theta, self.params.airfoil, self.params.factor)
+        L, dL = section_loads(U, s, theta, self.params.airfoil, self.params.factor, gradient)
         return L, dL, s
 
     def loads(self, q, qd, psi, controls, flight, jacobian=True):

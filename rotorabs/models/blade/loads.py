@@ -180,9 +180,9 @@ def force_summation(system, aero, section, response, controls, flight, psi, r=No
                  axis=-1)
     P = psi[:, None, None]
     lam = flight.inflow(xa, P)
-    U, _ = velocities(xa, P, s, flight.mu, lam, gradient=False)
+    U = velocities(xa, P, s, flight.mu, lam)
     theta = controls.theta_75 + twist + controls.theta_1c * np.cos(P) + controls.theta_1s * np.sin(P)
-    L, _ = section_loads(U, None, s, theta, aero.params.airfoil, aero.params.factor)
+    L, _ = section_loads(U, s, theta, aero.params.airfoil, aero.params.factor, gradient=False)
     lu, lv, lw = np.moveaxis(L, -1, 0)
     if centrifugal_only:
         lu = 0.0 * lu

@@ -113,9 +113,9 @@ parameters:
     units: '1'
     source: 'assumption: uniform beam cantilevered at the rotation axis r/R = 0; Table C-2 gives only uniform properties
       scaled by m0 Omega^2 R^4 and no offset, the root node''s dofs are removed (Byers 2006 Section 5.5), as in
-      the hub-centre rigid model of Chapter 2. Sensitivity (rotorabs.studies.s5_modes.root_offset_sensitivity,
-      docs/models/elastic_blade.md): r0 = 0.0306 gives nu_L1 = 0.7167 /rev, the S2 identified value; not adopted
-      without an independent source'
+      the hub-centre rigid model of Chapter 2. The stated run keeps it; the reconciled scenario flies the root
+      identified on the odd rows of the Table 5-3 rigid column, r0 = 0.0381 +- 0.0024 R (rotorabs.studies.identify_s5_root,
+      config/scenarios/reconciled_bo105.yaml, docs/identification.md)'
   linear_twist:
     value: -8.0
     units: deg/R

@@ -52,6 +52,18 @@ BatchModel = Callable[[np.ndarray], np.ndarray]
 
 
 
+def chi2_quantile(q, dof):
+    """Quantile ``q`` of the chi-square distribution with ``dof`` degrees of freedom (as
+    ``scipy.stats.chi2.ppf``, from :mod:`scipy.special`: importing scipy.stats costs 0.5 s)."""
+    return 2.0 * special.gammaincinv(0.5 * np.asarray(dof, dtype=float), q)
+
+
+def chi2_survival(x, dof):
+    """Survival function ``P(X > x)`` of the chi-square distribution with ``dof`` degrees of freedom (as
+    ``scipy.stats.chi2.sf``)."""
+    return special.chdtrc(dof, x)
+
+
 # ---------------------------------------------------------------- inputs
 
 
@@ -416,7 +428,7 @@ def identify(model: BatchModel, targets: Targets, parameters: Sequence[Parameter
     covariance = _covariance(s, vt, width, scale)
     at_bound = (best.active_mask != 0) | (best.x <= lower + step * width) | (best.x >= upper - step * width)
     profile_values, profile_cost = _profiles(problem, best.x, profile_points)
-    threshold = 2 * special.gammaincinv(p / 2, confidence)  # chi-square quantile, p degrees of freedom
+    threshold = chi2_quantile(confidence, p)
     reasons = (_flat_reasons(parameters, s, vt, scale, max_condition)
                + _minima_reasons(parameters, minima, 2 * (minima_costs - best.cost) / scale, threshold)
                + _bound_reasons(parameters, best.x, at_bound))
@@ -518,7 +530,7 @@ def _goodness_of_fit(chi2, dof, confidence) -> str:
     """Whether the residuals are consistent with the stated sigma (chi-square test)."""
     if dof <= 0:
         return f"no degrees of freedom left (dof = {dof}); the fit cannot test the model"
-    p_value = special.chdtrc(dof, chi2)  # chi-square survival function
+    p_value = chi2_survival(chi2, dof)
     consistent = p_value >= 1 - confidence
     return (f"chi2/dof = {chi2 / dof:.4g} (dof {dof}, p = {p_value:.3g}): residuals "
             + ("consistent with" if consistent else "larger than") + " the stated uncertainties")

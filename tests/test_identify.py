@@ -17,6 +17,8 @@ from rotorabs.identify import (
     Parameter,
     Targets,
     batched,
+    chi2_quantile,
+    chi2_survival,
     identify,
     rounding_sigma,
     score_validation,
@@ -271,3 +273,16 @@ def test_s2_worked_example(worked, tmp_path):
     _check_units(worked)
     back = open_dataset(write_netcdf(worked, tmp_path / "identify_s2.nc"))
     assert list(back["claim"].values) == list(worked["claim"].values)
+
+
+def test_chi_square_functions_match_the_closed_form_and_scipy_stats():
+    from scipy import stats
+
+    x = np.array([0.1, 1.0, 3.84, 12.0])
+    assert np.allclose(chi2_survival(x, 2), np.exp(-x / 2), rtol=1e-13)  # dof 2: exponential
+    q = np.array([0.5, 0.9, 0.95, 0.99])
+    assert np.allclose(chi2_quantile(q, 2), -2 * np.log1p(-q), rtol=1e-13)
+    for dof in (1, 3, 7, 25):
+        assert np.allclose(chi2_survival(x, dof), stats.chi2.sf(x, dof), rtol=1e-13)
+        assert np.allclose(chi2_quantile(q, dof), stats.chi2.ppf(q, dof), rtol=1e-13)
+    assert chi2_quantile(0.95, 1) == pytest.approx(1.959963984540054**2, rel=1e-12)  # z_0.975 squared

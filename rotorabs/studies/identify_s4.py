@@ -25,11 +25,18 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import xarray as xr
-from scipy import special
 
 from rotorabs.claims import load_thesis_claims
 from rotorabs.datasets import variable
-from rotorabs.identify import Identification, Parameter, Targets, identify, rounding_sigma, score_validation
+from rotorabs.identify import (
+    Identification,
+    Parameter,
+    Targets,
+    chi2_survival,
+    identify,
+    rounding_sigma,
+    score_validation,
+)
 from rotorabs.studies import s4
 
 CANDIDATES = {
@@ -195,7 +202,7 @@ def study(thesis_claims, candidates=tuple(CANDIDATES), bounds=None, n_alpha_f: i
                                               "1 if the prediction rounds to the printed value (+-half a digit)")
     ds["validation_chi2"] = variable(chi2, P, "1",
                                      "sum over the validation claims of (difference / rounding sigma)^2")
-    ds["validation_p_value"] = variable(special.chdtrc(int(validation.sum()), chi2), P, "1",
+    ds["validation_p_value"] = variable(chi2_survival(chi2, int(validation.sum())), P, "1",
                                         "chi-square p-value of validation_chi2 (dof: validation claims)")
     consistent = [c for c, pv in zip(candidates, ds["validation_p_value"].values) if c in explained and pv >= 0.05]
     ds.attrs.update(fitted_claims=fit_id, validation_claims=" ".join(c for c in CLAIM_IDS if c != fit_id),

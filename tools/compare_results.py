@@ -57,8 +57,8 @@ def main():
     parser.add_argument("new", type=Path)
     parser.add_argument("--rtol", type=float, default=1e-8)
     args = parser.parse_args()
-    old_files = {p.relative_to(args.old) for p in args.old.glob("*/*.nc")}
-    new_files = {p.relative_to(args.new) for p in args.new.glob("*/*.nc")}
+    old_files = {p.relative_to(args.old) for p in args.old.rglob("*.nc")}  # every scenario's and the bundle's
+    new_files = {p.relative_to(args.new) for p in args.new.rglob("*.nc")}
     total = 0
     for rel in sorted(old_files | new_files):
         if rel not in new_files:

@@ -55,7 +55,8 @@ if "reconciled" in SCENARIOS:
 
     use rule * from reconciled exclude s2_identify_nu_zeta, s2_cross_validate_nu_zeta, s4_identify_chordwise, \
         s5_identify_root, s5_cross_validate_root, s5_identify_trim, \
-        s3_alpha_f_counterexample, s5_hart1_tail_counterexample, s6_kink_counterexample, \
+        s3_alpha_f_counterexample, s5_hart1_tail_counterexample, s5_hart1_collective_counterexample, \
+        s6_kink_counterexample, \
         s6_constant_spring_counterexample, \
         s7_damper_counterexample as reconciled_*
 

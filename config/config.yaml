@@ -149,6 +149,12 @@ s5:
       weights_n: [2000.0, 3300.0, 4500.0]   # N, within the notional vehicle's bounds (identify_s5_trim.HART1_WEIGHT)
       induced_factors: [1.15, 2.0]          # kappa: nominal (Johnson) and the largest allowed
       profile_factors: [1.0, 2.0]           # on sigma C_d0 / 8 (1 + 4.65 mu^2) rho A (Omega R)^3: nominal and largest
+    hart1_collective_counterexample:  # Table 5-4's theta_75 against the collective lifting the vehicle at its cyclic and tilts (issue #13)
+      weights_n: [2000.0, 3300.0, 4500.0]   # N, within the notional vehicle's bounds; the lightest bounds the collective
+      n_elements: 20                        # the HART I blade, as the HART I trim
+      n_modes: 8
+      n_harmonics: 5
+      validation_n_elements: 6              # the BO-105-type blade at Table 5-2's controls, as the BO-105 trim
     bo105_sweep:
       a: [0.3, 0.5, 0.7]
       zeta_a: [0.3, 0.5, 0.7]

@@ -37,7 +37,8 @@ from rotorabs.datasets import open_dataset, write_text
 STATUSES = (REPRODUCED, DIFFERS, NOT_COVERED)
 ROTORS = ("bo105", "afdd", "hart1")
 """Rotor names :func:`build` needs in ``rotors`` (the inconsistency statements and evidence)."""
-DATASETS = ("s6_nonlinear_spring", "s3_baseline", "s5_table_5-5", "s5_hart1_tail_counterexample")
+DATASETS = ("s6_nonlinear_spring", "s3_baseline", "s5_table_5-5", "s5_hart1_tail_counterexample",
+            "s5_hart1_collective_counterexample")
 """Dataset names :func:`build` needs in ``datasets`` (the inconsistency evidence)."""
 TABLES = ("5-5", "E-1")
 """Table numbers :func:`build` needs in ``tables`` (their ``rcas_hz`` column is inconsistency evidence)."""
@@ -129,6 +130,16 @@ def _tail_thrust_bound(ds) -> str:
             f"{ds['bound_value'].attrs['units']}; the thesis' thrust needs {float(needed) / 1e3:.0f} kW")
 
 
+def _collective_bound(ds) -> str:
+    """The evidence sentence of the HART I collective counter-example dataset
+    (:func:`rotorabs.studies.identify_s5_hart1.collective_counterexample`)."""
+    weight, collective = ds["weight"].values, ds["collective"].values
+    lift = ", ".join(f"{c:.1f} deg at {w:.0f} N" for w, c in zip(weight, collective))
+    return (f"at those cyclic and tilts the HART I blade needs a collective of {lift} to lift the notional "
+            f"vehicle; the same calculation at Table 5-2's controls gives the BO-105-type collective as "
+            f"{float(ds['validation_collective']):.1f} deg (thesis {float(ds['validation_thesis']):g} deg)")
+
+
 def inconsistencies(rotors: dict, datasets: dict, tables: list[dict], thesis_claims: pd.DataFrame) -> list[dict]:
     """The known inconsistencies of the thesis, each with the evidence the studies computed.
 
@@ -173,6 +184,12 @@ def inconsistencies(rotors: dict, datasets: dict, tables: list[dict], thesis_cla
          "statement": f"HART I tail-rotor thrust {_quoted(thesis_claims, 'S5.table5-4.T_tr')} with the shaft tilt "
                       f"alpha_s {_quoted(thesis_claims, 'S5.table5-4.alpha_s')}",
          "evidence": _tail_thrust_bound(datasets["s5_hart1_tail_counterexample"])},
+        {"where": "Table 5-4 (collective)",
+         "statement": f"HART I collective theta_75 {_quoted(thesis_claims, 'S5.table5-4.theta_75')} with the cyclic "
+                      f"theta_1s {_quoted(thesis_claims, 'S5.table5-4.theta_1s')} and the shaft tilts alpha_s "
+                      f"{_quoted(thesis_claims, 'S5.table5-4.alpha_s')}, phi_s "
+                      f"{_quoted(thesis_claims, 'S5.table5-4.phi_s')}",
+         "evidence": _collective_bound(datasets["s5_hart1_collective_counterexample"])},
         {"where": "Tables 5-5, E-1",
          "statement": "RCAS first lag frequency",
          "evidence": f"{_rcas_lag1(tables, '5-5')} in Table 5-5, {_rcas_lag1(tables, 'E-1')} in Table E-1"},

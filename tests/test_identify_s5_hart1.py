@@ -57,3 +57,49 @@ def test_a_thrust_within_the_bound_is_not_explained():
 def test_weights_outside_the_vehicle_bounds_are_refused():
     with pytest.raises(ValueError, match="within the notional vehicle's bounds"):
         hart.tail_thrust_counterexample(CLAIMS, TRIM, weights_n=(1500.0, 3300.0))
+
+
+# ---------------------------------------------------------------- the collective against the thrust it gives
+
+def _with(claims, values):
+    """The thesis claims with the printed values of ``values`` (claim id -> printed value) replaced."""
+    out = claims.copy()
+    for key, value in values.items():
+        assert (out["id"] == key).sum() == 1, key
+        out.loc[out["id"] == key, "thesis_value"] = value
+    return out
+
+
+def test_the_solved_collective_lifts_the_weight_and_grows_with_it():
+    setup = hart.s5_response.RotorSetup("hart1", 10, 8, reference="bo105")
+    thrust = 2500.0 / LBF
+    theta, induced = hart.collective_for_thrust(setup, (2.3, -6.45), 5.0, thrust)
+    # independently: the rotor at that collective, with its inflow, gives the thrust asked for
+    controls = hart.aero.Controls(*np.radians([theta, 2.3, -6.45]))
+    flight = setup.baseline.flight(hart.MU, math.radians(5.0), induced)
+    response = setup.baseline.respond(controls, flight)
+    assert float(setup.baseline.hub(response, controls, flight)[0][2]) * setup.disk == pytest.approx(thrust, rel=1e-8)
+    lower, _ = hart.collective_for_thrust(setup, (2.3, -6.45), 5.0, 0.8 * thrust)
+    assert lower < theta
+
+
+def test_the_thesis_collective_is_below_what_the_lightest_vehicle_needs():
+    ds = hart.collective_counterexample(CLAIMS, n_elements=10, weights_n=(2000.0, 3300.0))
+    check_conventions(ds)
+    assert float(ds["bound_value"][0]) == float(ds["collective"].sel(weight=2000.0))
+    assert float(ds["collective"][1]) > float(ds["collective"][0])
+    # the same calculation reproduces the collective of Table 5-2 (9.7 deg, tolerance 0.485)
+    assert abs(float(ds["validation_collective"]) - 9.7) <= 0.485
+    assert str(ds["validation_status"].values) == "reproduced"
+    assert float(ds["thesis_value"][0]) == 6.0 and float(ds["bound_value"][0]) > 6.0 + float(ds["tolerance"][0])
+    assert str(ds["status"].values[0]) == THESIS_INCONSISTENCY
+
+
+def test_a_collective_within_the_bound_or_an_unvalidated_calculation_explains_nothing():
+    near = hart.collective_counterexample(_with(CLAIMS, {"S5.table5-4.theta_75": "6.5"}), n_elements=10,
+                                          weights_n=(2000.0,))
+    assert str(near["status"].values[0]) == "differs"
+    unvalidated = hart.collective_counterexample(_with(CLAIMS, {"S5.table5-2.theta_75": "12.0"}), n_elements=10,
+                                                 weights_n=(2000.0,))
+    assert str(unvalidated["validation_status"].values) == "differs"
+    assert str(unvalidated["status"].values[0]) == "differs"

@@ -63,7 +63,12 @@ def report_inputs(tmp_path, radius=20.0, rcas_e1="10.27"):
                     {"shaft_power": variable([[4.0e4, 9.0e4]], ("weight", "case"), "W", "power"),
                      "power_for_thesis_thrust": variable(2.5e5, (), "W", "power"),
                      "bound_value": variable([80.0], ("claim",), "lbf", "bound")},
-                    coords={"weight": variable([3000.0], ("weight",), "N", "weight")})}
+                    coords={"weight": variable([3000.0], ("weight",), "N", "weight")}),
+                "s5_hart1_collective_counterexample": xr.Dataset(
+                    {"collective": variable([6.5, 7.4], ("weight",), "degree", "collective"),
+                     "validation_collective": variable(9.8, (), "degree", "collective"),
+                     "validation_thesis": variable(9.7, (), "degree", "collective")},
+                    coords={"weight": variable([2000.0, 3300.0], ("weight",), "N", "weight")})}
     tables = []
     for number, rcas in (("5-5", "10.2"), ("E-1", rcas_e1)):
         csv = tmp_path / f"table_{number}.csv"
@@ -104,6 +109,11 @@ def test_inconsistencies_take_every_number_from_the_inputs(tmp_path):
     assert f"{loaded['hart1'].value('blade_mass'):g} kg" in rows["Tables C-4, C-5"]["statement"]
     assert rows["Tables C-4, C-5"]["evidence"].endswith(" from r = 0 to R is 2.443 kg")
     assert rows["Tables 5-5, E-1"]["evidence"] == "10.2 Hz in Table 5-5, 10.27 Hz in Table E-1"
+    collective = rows["Table 5-4 (collective)"]
+    assert "6.5 deg at 2000 N, 7.4 deg at 3300 N" in collective["evidence"]
+    assert "as 9.8 deg (thesis 9.7 deg)" in collective["evidence"]
+    printed = THESIS.set_index("id").loc["S5.table5-4.theta_75", "thesis_value"]
+    assert f"theta_75 {printed} deg" in collective["statement"]
 
 
 def test_inconsistencies_say_when_the_thesis_claims_quote_no_rcas_value(tmp_path):

@@ -155,6 +155,14 @@ explained:
       power; with the thesis' own shaft tilt (5.0 deg) the parasite, induced and profile power of the HART I
       rotor is 39-95 kW for any notional weight of 2000-4500 N even with the induced and profile terms doubled,
       i.e. at most 82 lbf: the thrust and the shaft tilt of Table 5-4 cannot both hold
+  - claims: [S5.table5-4.theta_75]
+    shown_by: rule s5_hart1_collective_counterexample
+    dataset: results/identification/s5_hart1_collective_counterexample.nc
+    note: >-
+      at Table 5-4's own cyclic and shaft tilts the HART I blade (Lock number, mass, twist and cut-out of Tables
+      C-4, C-5) needs a collective of 6.5 deg to lift even the lightest notional weight of 2000 N (7.4 deg at
+      3300 N); the same calculation at Table 5-2's controls gives the BO-105-type collective as 9.8 deg, thesis
+      9.7: the collective of 6.0 deg and the cyclic and tilts of Table 5-4 cannot all hold
   - claims: [S7.energy_per_cycle, S7.power]
     shown_by: rule s7_damper_counterexample
     dataset: results/identification/s7_damper_constant_counterexample.nc

@@ -438,7 +438,8 @@ properties:
       response:
         type: object
         additionalProperties: false
-        required: [bo105_trim, hart1_trim, trim_identification, hart1_tail_counterexample, bo105_sweep, hart1_sweep,
+        required: [bo105_trim, hart1_trim, trim_identification, hart1_tail_counterexample,
+                   hart1_collective_counterexample, bo105_sweep, hart1_sweep,
                    waterbed]
         properties:
           bo105_trim: {$ref: "#/$defs/trim"}
@@ -467,6 +468,16 @@ properties:
                 minItems: 2
                 maxItems: 2
                 items: {type: number, minimum: 0.5, maximum: 5}
+          hart1_collective_counterexample:   # rotorabs.studies.identify_s5_hart1.collective_counterexample
+            type: object
+            additionalProperties: false
+            required: [weights_n, n_elements, n_modes, n_harmonics, validation_n_elements]
+            properties:
+              weights_n: {type: array, minItems: 1, items: {type: number, minimum: 2000, maximum: 4500}}
+              n_elements: {type: integer, minimum: 2, maximum: 60}
+              n_modes: {type: integer, minimum: 2, maximum: 30}
+              n_harmonics: {type: integer, minimum: 5, maximum: 12}
+              validation_n_elements: {type: integer, minimum: 2, maximum: 60}
           bo105_sweep: {$ref: "#/$defs/absorber_sweep"}
           hart1_sweep: {$ref: "#/$defs/absorber_sweep"}
           waterbed:   # elastic blade FRF with and without the absorber (Appendix D)

@@ -24,6 +24,18 @@ The largest bound is far below the thesis' thrust: the thesis' ``T_tr`` and ``al
 hold for any weight within the bounds, which is a thesis inconsistency shown by a computed
 counter-example, not an unstated input. The full trim of this package (rule ``s5_hart1_trim``) is
 recorded beside it as a second method.
+
+**The collective** (:func:`collective_counterexample`, rule ``s5_hart1_collective_counterexample``). The rotor
+thrust at given controls depends on the blade's Lock number, mass, twist and cut-out, all printed (Tables
+C-4, C-5), not on the unstated weight. With the thesis' own cyclic pitch, shaft tilts and ``mu`` of Table 5-4
+held, the collective that lifts a weight ``W`` (thrust ``W cos(alpha_s) cos(phi_s)``, a lower bound: the
+fuselage drag only adds to it) is solved with this package's elastic blade (harmonic balance, force
+summation at the root, momentum inflow consistent with the thrust). The same calculation with Table 5-2's
+controls and the BO-105-type vehicle's stated weight validates it against a collective the thesis prints
+(``S5.table5-2.theta_75``). If even the lightest weight of the notional vehicle's bounds needs a collective
+above the thesis' ``theta_75`` by more than its tolerance, the printed collective cannot lift the vehicle
+with the printed cyclic and tilts: ``explained: thesis inconsistency`` (only while the validation reproduces
+Table 5-2's collective).
 """
 
 from __future__ import annotations
@@ -32,9 +44,11 @@ import numpy as np
 import xarray as xr
 
 from rotorabs import rotors
-from rotorabs.claims import default_tolerance, load_thesis_claims
+from rotorabs.claims import REPRODUCED, default_tolerance, load_thesis_claims
 from rotorabs.datasets import variable
+from rotorabs.models.blade import aero
 from rotorabs.scenarios import THESIS_INCONSISTENCY
+from rotorabs.studies import s5_response
 from rotorabs.studies.identify_s5_trim import HART1_WEIGHT
 from rotorabs.studies.s5_response import LBF
 
@@ -123,5 +137,99 @@ def tail_thrust_counterexample(thesis_claims, hart1_trim, rotor="hart1", referen
                 "case": variable(np.array(["nominal", "upper"]), ("case",), "1", "power factors: nominal or largest"),
                 "claim": variable(np.array([CLAIM]), C, "1", "thesis claim id"),
                 "alpha_s": variable(alpha_s, (), "degree", "forward shaft tilt, thesis Table 5-4 (stated input)"),
+                "mu": variable(MU, (), "1", "advance ratio")},
+    )
+
+
+COLLECTIVE_CLAIM, COLLECTIVE_VALIDATION = "S5.table5-4.theta_75", "S5.table5-2.theta_75"
+"""The collective claim the second counter-example is about, and the BO-105-type collective that validates it."""
+
+
+def collective_for_thrust(setup, cyclic_deg, alpha_s_deg, thrust_lbf, mu_inf=MU, n_harmonics=5):
+    """Collective ``theta_75`` (deg) at which ``setup``'s baseline blade
+    (:class:`rotorabs.studies.s5_response.RotorSetup`) at the cyclic ``(theta_1c, theta_1s)`` (deg), forward shaft
+    tilt ``alpha_s`` (deg) and flight-speed parameter ``mu_inf`` produces the rotor thrust ``thrust_lbf`` (lbf,
+    along the shaft), the mean induced inflow solved with it by momentum theory (as the trim does); and that
+    inflow ``lambda_0`` (by tip speed). Each evaluation is one harmonic balance, warm-started from the last."""
+    from scipy.optimize import root  # here: importing the module must not cost scipy.optimize
+
+    alpha = np.radians(alpha_s_deg)
+    mu = mu_inf * np.cos(alpha)
+    target = thrust_lbf / setup.disk
+    last = {}
+
+    def residuals(x):
+        theta_75, induced = x
+        controls = aero.Controls(theta_75, *np.radians(cyclic_deg))
+        flight = setup.baseline.flight(mu_inf, alpha, induced)
+        last["response"] = setup.baseline.respond(controls, flight, n_harmonics, last.get("response"))
+        thrust = float(setup.baseline.hub(last["response"], controls, flight)[0][2])
+        return [thrust - target, induced - thrust / (2.0 * np.hypot(mu, mu * np.tan(alpha) + induced))]
+
+    sol = root(residuals, [np.radians(8.0), 0.005], method="hybr", options={"xtol": 1e-12})
+    if not sol.success:
+        raise RuntimeError(f"collective for {thrust_lbf:.1f} lbf: {sol.message}")
+    return float(np.degrees(sol.x[0])), float(sol.x[1])
+
+
+def _printed_controls(printed, table):
+    """Cyclic ``(theta_1c, theta_1s)``, ``alpha_s`` and ``phi_s`` (deg) of thesis Table ``table`` (``5-2``, ``5-4``)."""
+    value = {q: float(printed[f"S5.table{table}.{q}"]) for q in ("theta_1c", "theta_1s", "alpha_s", "phi_s")}
+    return (value["theta_1c"], value["theta_1s"]), value["alpha_s"], value["phi_s"]
+
+
+def collective_counterexample(thesis_claims, rotor="hart1", reference="bo105",
+                              weights_n=(HART1_WEIGHT.lower, 3300.0, HART1_WEIGHT.upper), n_elements=20, n_modes=8,
+                              n_harmonics=5, validation_n_elements=6) -> xr.Dataset:
+    """Table 5-4's HART I collective against the collective that lifts the notional vehicle (module docstring).
+
+    ``rotor`` (HART I, ``n_elements``) with the airfoil of ``reference`` (the BO-105-type rotor, as the HART I
+    trim), ``weights_n`` (N) within the notional vehicle's bounds; the validation flies ``reference`` itself
+    (``validation_n_elements``) at Table 5-2's cyclic and tilts and its stated weight. Returns over ``weight``:
+    ``collective`` (deg) and ``induced_inflow``; ``validation_collective`` against ``validation_thesis`` (deg)
+    with ``validation_status``; over ``claim`` (:data:`COLLECTIVE_CLAIM`): ``thesis_value``, ``bound_value`` (the
+    collective of the lightest weight), ``tolerance`` (deg) and ``status``.
+    """
+    printed = load_thesis_claims(thesis_claims).set_index("id")["thesis_value"]
+    weights = np.asarray(weights_n, dtype=float)
+    if np.any(weights < HART1_WEIGHT.lower) or np.any(weights > HART1_WEIGHT.upper):
+        raise ValueError(f"weights must lie within the notional vehicle's bounds {HART1_WEIGHT.lower}-"
+                         f"{HART1_WEIGHT.upper} N")
+    hart = s5_response.RotorSetup(rotor, n_elements, n_modes, reference=reference)
+    cyclic, alpha_s, phi_s = _printed_controls(printed, "5-4")
+    tilt = np.cos(np.radians(alpha_s)) * np.cos(np.radians(phi_s))
+    solved = [collective_for_thrust(hart, cyclic, alpha_s, w / LBF * tilt, n_harmonics=n_harmonics) for w in weights]
+    collective, induced = np.array(solved).T
+    bo = s5_response.RotorSetup(reference, validation_n_elements, n_modes)
+    bo_cyclic, bo_alpha, bo_phi = _printed_controls(printed, "5-2")
+    bo_weight = float(bo.rotor.value("weight", "lbf"))
+    bo_thrust = bo_weight * np.cos(np.radians(bo_alpha)) * np.cos(np.radians(bo_phi))
+    validation, _ = collective_for_thrust(bo, bo_cyclic, bo_alpha, bo_thrust, n_harmonics=n_harmonics)
+    bo_thesis = float(printed[COLLECTIVE_VALIDATION])
+    validated = abs(validation - bo_thesis) <= default_tolerance(str(printed[COLLECTIVE_VALIDATION]))
+    thesis = float(printed[COLLECTIVE_CLAIM])
+    tol = default_tolerance(str(printed[COLLECTIVE_CLAIM]))
+    bound = float(collective[np.argmin(weights)])
+    status = THESIS_INCONSISTENCY if validated and thesis < bound - tol else "differs"
+    W, C = ("weight",), ("claim",)
+    return xr.Dataset(
+        {"collective": variable(collective, W, "degree", "collective theta_75 lifting the weight at Table 5-4's "
+                                "cyclic and shaft tilts"),
+         "induced_inflow": variable(induced, W, "1", "mean induced inflow lambda_0 (by tip speed) at that collective"),
+         "validation_collective": variable(validation, (), "degree", "collective of the BO-105-type rotor lifting its "
+                                           "weight at Table 5-2's cyclic and shaft tilts"),
+         "validation_thesis": variable(bo_thesis, (), "degree", "collective theta_75, thesis Table 5-2"),
+         "validation_status": variable(REPRODUCED if validated else "differs", (), "1",
+                                       "the validation collective within the claim's tolerance"),
+         "thesis_value": variable([thesis], C, "degree", "collective theta_75, thesis Table 5-4"),
+         "bound_value": variable([bound], C, "degree", "collective lifting the lightest weight of the bounds"),
+         "tolerance": variable([tol], C, "degree", "claims tolerance"),
+         "status": variable(np.array([status]), C, "1", "explained: thesis inconsistency, or differs")},
+        coords={"weight": variable(weights, W, "N", "notional HART I gross weight"),
+                "claim": variable(np.array([COLLECTIVE_CLAIM]), C, "1", "thesis claim id"),
+                "theta_1c": variable(cyclic[0], (), "degree", "lateral cyclic, thesis Table 5-4 (stated input)"),
+                "theta_1s": variable(cyclic[1], (), "degree", "longitudinal cyclic, thesis Table 5-4 (stated input)"),
+                "alpha_s": variable(alpha_s, (), "degree", "forward shaft tilt, thesis Table 5-4 (stated input)"),
+                "phi_s": variable(phi_s, (), "degree", "lateral shaft tilt, thesis Table 5-4 (stated input)"),
                 "mu": variable(MU, (), "1", "advance ratio")},
     )

@@ -7,6 +7,7 @@ REPORT_DATASETS = {  # the datasets the report's inconsistency section reads its
     "s3_baseline": S3_DATA["baseline"],
     "s5_table_5-5": S5_DATA["table_5-5"],
     "s5_hart1_tail_counterexample": S5_HART1_TAIL_COUNTEREXAMPLE,
+    "s5_hart1_collective_counterexample": S5_HART1_COLLECTIVE_COUNTEREXAMPLE,
 }
 SCORECARD_TABLES = [table("rotorabs.report.scorecard_frame", REPORT_TARGETS[1], thesis_claims="thesis_claims",
                           **{study: study for study in REPORT_CLAIMS})]

@@ -12,6 +12,7 @@ S5R_DATA = {
 S5R_SWEEPS = {k: S5R_DATA[k] for k in ("bo105_sweep", "hart1_sweep")}
 S5_TRIM_IDENTIFICATION = f"{IDENTIFICATION_DIR}/s5_trim_identification.nc"
 S5_HART1_TAIL_COUNTEREXAMPLE = f"{IDENTIFICATION_DIR}/s5_hart1_tail_counterexample.nc"
+S5_HART1_COLLECTIVE_COUNTEREXAMPLE = f"{IDENTIFICATION_DIR}/s5_hart1_collective_counterexample.nc"
 
 
 S5_FIGURE_DATA = {"s5_modes": {"fig_5_5": S5_DATA["fig_5-5"]}, "sd_frf": {"waterbed": S5R_DATA["waterbed"]}}
@@ -77,6 +78,30 @@ rule s5_hart1_tail_counterexample:
         "results/logs/s5_hart1_tail_counterexample.log",
     benchmark:
         "results/benchmarks/s5_hart1_tail_counterexample.tsv"
+    priority: BEFORE_FIGURES
+    conda:
+        ENV
+    script:
+        "../scripts/compute_dataset.py"
+
+
+rule s5_hart1_collective_counterexample:
+    """Table 5-4's HART I collective against the collective lifting the notional vehicle at its cyclic and tilts (counter-example)."""
+    input:
+        rotor=ROTORS["hart1"],
+        reference=ROTORS["bo105"],
+        thesis_claims=THESIS_CLAIMS,
+    output:
+        S5_HART1_COLLECTIVE_COUNTEREXAMPLE,
+    params:
+        function="rotorabs.studies.identify_s5_hart1.collective_counterexample",
+        kwargs=plain(S5R["hart1_collective_counterexample"]),
+        title="S5 Table 5-4: HART I collective against the collective lifting the notional vehicle (counter-example)",
+        solver=solver("rotorabs.studies.identify_s5_hart1"),
+    log:
+        "results/logs/s5_hart1_collective_counterexample.log",
+    benchmark:
+        "results/benchmarks/s5_hart1_collective_counterexample.tsv"
     priority: BEFORE_FIGURES
     conda:
         ENV
@@ -228,4 +253,4 @@ rule s5_tables:
 
 
 S5_TARGETS += [*S5R_DATA.values(), *table_files(S5_TABLES), *study_figure_dirs("s5"), S5_TRIM_IDENTIFICATION,
-               S5_HART1_TAIL_COUNTEREXAMPLE]
+               S5_HART1_TAIL_COUNTEREXAMPLE, S5_HART1_COLLECTIVE_COUNTEREXAMPLE]

@@ -102,33 +102,33 @@ def load(rotor) -> Rotor:
     parameter, finite numbers, table stations in order);
     :class:`rotorabs.config.ConfigError` lists the problems.
     """
-    from rotorabs.config import ConfigError, rotor_data_problems  # (jsonschema: imported when used)
-
     if isinstance(rotor, Rotor):
         return rotor
     if isinstance(rotor, dict):
-        raw, what = rotor, "rotor data"
-    else:
-        if isinstance(rotor, str) and rotor in NAMES:
-            rotor = path(rotor)
-        file = Path(rotor)
-        if not file.is_file():
-            raise FileNotFoundError(f"rotor {rotor!r} is neither a package rotor ({', '.join(NAMES)}) nor a file")
-        stat = file.stat()
-        return _load_file(file, file.resolve(), stat.st_mtime_ns, stat.st_size)
-    problems = rotor_data_problems(raw, what)
-    if problems:
-        raise ConfigError(f"invalid {what}:\n" + "\n".join(problems))
-    return _from_mapping(raw)
+        return _validated(rotor, "rotor data")
+    if isinstance(rotor, str) and rotor in NAMES:
+        rotor = path(rotor)
+    file = Path(rotor)
+    if not file.is_file():
+        raise FileNotFoundError(f"rotor {rotor!r} is neither a package rotor ({', '.join(NAMES)}) nor a file")
+    stat = file.stat()
+    return _load_file(file, file.resolve(), stat.st_mtime_ns, stat.st_size)
 
 
 @lru_cache(maxsize=32)
 def _load_file(file: Path, resolved: Path, mtime_ns: int, size: int) -> Rotor:
     """The validated :class:`Rotor` of a rotor file, read and checked once per file version (``resolved``,
     ``mtime_ns`` and ``size`` key the cache; an edited file is read again). Its tables are read-only."""
-    from rotorabs.config import ConfigError, read_yaml, rotor_data_problems
+    from rotorabs.config import read_yaml
 
-    raw, what = read_yaml(file, "rotor file"), f"rotor file {file}"
+    return _validated(read_yaml(file, "rotor file"), f"rotor file {file}")
+
+
+def _validated(raw: dict, what: str) -> Rotor:
+    """The :class:`Rotor` of the mapping ``raw`` once :func:`rotorabs.config.rotor_data_problems` finds nothing
+    (``what`` names it in the :class:`rotorabs.config.ConfigError` that lists the problems otherwise)."""
+    from rotorabs.config import ConfigError, rotor_data_problems  # (jsonschema: imported when used)
+
     problems = rotor_data_problems(raw, what)
     if problems:
         raise ConfigError(f"invalid {what}:\n" + "\n".join(problems))

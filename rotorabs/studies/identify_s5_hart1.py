@@ -44,9 +44,9 @@ import numpy as np
 import xarray as xr
 
 from rotorabs import rotors
-from rotorabs.claims import REPRODUCED, default_tolerance, load_thesis_claims
+from rotorabs.claims import DIFFERS, REPRODUCED, default_tolerance, load_thesis_claims
 from rotorabs.datasets import variable
-from rotorabs.models.blade import aero
+from rotorabs.models.blade import aero, trim
 from rotorabs.scenarios import THESIS_INCONSISTENCY
 from rotorabs.studies import s5_response
 from rotorabs.studies.identify_s5_trim import HART1_WEIGHT
@@ -76,6 +76,16 @@ def shaft_power(weight_n, alpha_s_deg, mu, radius_m, omega, solidity, cd0, induc
     return parasite, induced, profile
 
 
+def _notional_weights(weights_n) -> np.ndarray:
+    """``weights_n`` (N) as an array, refused unless every one lies within the notional vehicle's bounds
+    (:data:`rotorabs.studies.identify_s5_trim.HART1_WEIGHT`)."""
+    weights = np.asarray(weights_n, dtype=float)
+    if np.any(weights < HART1_WEIGHT.lower) or np.any(weights > HART1_WEIGHT.upper):
+        raise ValueError(f"weights must lie within the notional vehicle's bounds {HART1_WEIGHT.lower}-"
+                         f"{HART1_WEIGHT.upper} N")
+    return weights
+
+
 def tail_thrust_counterexample(thesis_claims, hart1_trim, rotor="hart1", reference="bo105",
                                weights_n=(HART1_WEIGHT.lower, 3300.0, HART1_WEIGHT.upper),
                                induced_factors=(1.15, 2.0), profile_factors=(1.0, 2.0)) -> xr.Dataset:
@@ -92,10 +102,7 @@ def tail_thrust_counterexample(thesis_claims, hart1_trim, rotor="hart1", referen
     """
     printed = load_thesis_claims(thesis_claims).set_index("id")["thesis_value"]
     hart, bo = rotors.load(rotor), rotors.load(reference)
-    weights = np.asarray(weights_n, dtype=float)
-    if np.any(weights < HART1_WEIGHT.lower) or np.any(weights > HART1_WEIGHT.upper):
-        raise ValueError(f"weights must lie within the notional vehicle's bounds {HART1_WEIGHT.lower}-"
-                         f"{HART1_WEIGHT.upper} N")
+    weights = _notional_weights(weights_n)
     radius, omega = float(hart.value("radius", "m")), float(hart.value("rotor_speed", "rad/s"))
     solidity, cd0 = float(hart.value("solidity")), float(bo.value("cd0"))
     arm = (float(bo.value("tail_x_over_R")) - float(bo.value("cg_x"))) * radius
@@ -113,7 +120,7 @@ def tail_thrust_counterexample(thesis_claims, hart1_trim, rotor="hart1", referen
     needed = thesis_lbf * LBF * arm * omega
     bound = float(thrust_lbf.max())
     tol = default_tolerance(str(printed[CLAIM]))
-    status = THESIS_INCONSISTENCY if thesis_lbf > bound + tol else "differs"
+    status = THESIS_INCONSISTENCY if thesis_lbf > bound + tol else DIFFERS
     WC, C = ("weight", "case"), ("claim",)
     return xr.Dataset(
         {"parasite_power": variable(parasite, WC, "W", "parasite power W tan(alpha_s) V at the thesis' shaft tilt"),
@@ -154,7 +161,6 @@ def collective_for_thrust(setup, cyclic_deg, alpha_s_deg, thrust_lbf, mu_inf=MU,
     from scipy.optimize import root  # here: importing the module must not cost scipy.optimize
 
     alpha = np.radians(alpha_s_deg)
-    mu = mu_inf * np.cos(alpha)
     target = thrust_lbf / setup.disk
     last = {}
 
@@ -164,7 +170,7 @@ def collective_for_thrust(setup, cyclic_deg, alpha_s_deg, thrust_lbf, mu_inf=MU,
         flight = setup.baseline.flight(mu_inf, alpha, induced)
         last["response"] = setup.baseline.respond(controls, flight, n_harmonics, last.get("response"))
         thrust = float(setup.baseline.hub(last["response"], controls, flight)[0][2])
-        return [thrust - target, induced - thrust / (2.0 * np.hypot(mu, mu * np.tan(alpha) + induced))]
+        return [thrust - target, trim.inflow_residual(induced, thrust, flight)]
 
     sol = root(residuals, [np.radians(8.0), 0.005], method="hybr", options={"xtol": 1e-12})
     if not sol.success:
@@ -173,9 +179,12 @@ def collective_for_thrust(setup, cyclic_deg, alpha_s_deg, thrust_lbf, mu_inf=MU,
 
 
 def _printed_controls(printed, table):
-    """Cyclic ``(theta_1c, theta_1s)``, ``alpha_s`` and ``phi_s`` (deg) of thesis Table ``table`` (``5-2``, ``5-4``)."""
+    """Cyclic ``(theta_1c, theta_1s)``, ``alpha_s`` and ``phi_s`` (deg) of thesis Table ``table`` (``5-2``, ``5-4``),
+    and ``cos(alpha_s) cos(phi_s)``: the share of the weight the thrust along the shaft carries (a lower bound
+    on the thrust, the fuselage drag only adds to it)."""
     value = {q: float(printed[f"S5.table{table}.{q}"]) for q in ("theta_1c", "theta_1s", "alpha_s", "phi_s")}
-    return (value["theta_1c"], value["theta_1s"]), value["alpha_s"], value["phi_s"]
+    share = np.cos(np.radians(value["alpha_s"])) * np.cos(np.radians(value["phi_s"]))
+    return (value["theta_1c"], value["theta_1s"]), value["alpha_s"], value["phi_s"], share
 
 
 def collective_counterexample(thesis_claims, rotor="hart1", reference="bo105",
@@ -191,26 +200,21 @@ def collective_counterexample(thesis_claims, rotor="hart1", reference="bo105",
     collective of the lightest weight), ``tolerance`` (deg) and ``status``.
     """
     printed = load_thesis_claims(thesis_claims).set_index("id")["thesis_value"]
-    weights = np.asarray(weights_n, dtype=float)
-    if np.any(weights < HART1_WEIGHT.lower) or np.any(weights > HART1_WEIGHT.upper):
-        raise ValueError(f"weights must lie within the notional vehicle's bounds {HART1_WEIGHT.lower}-"
-                         f"{HART1_WEIGHT.upper} N")
+    weights = _notional_weights(weights_n)
     hart = s5_response.RotorSetup(rotor, n_elements, n_modes, reference=reference)
-    cyclic, alpha_s, phi_s = _printed_controls(printed, "5-4")
-    tilt = np.cos(np.radians(alpha_s)) * np.cos(np.radians(phi_s))
-    solved = [collective_for_thrust(hart, cyclic, alpha_s, w / LBF * tilt, n_harmonics=n_harmonics) for w in weights]
+    cyclic, alpha_s, phi_s, share = _printed_controls(printed, "5-4")
+    solved = [collective_for_thrust(hart, cyclic, alpha_s, w / LBF * share, n_harmonics=n_harmonics) for w in weights]
     collective, induced = np.array(solved).T
     bo = s5_response.RotorSetup(reference, validation_n_elements, n_modes)
-    bo_cyclic, bo_alpha, bo_phi = _printed_controls(printed, "5-2")
-    bo_weight = float(bo.rotor.value("weight", "lbf"))
-    bo_thrust = bo_weight * np.cos(np.radians(bo_alpha)) * np.cos(np.radians(bo_phi))
-    validation, _ = collective_for_thrust(bo, bo_cyclic, bo_alpha, bo_thrust, n_harmonics=n_harmonics)
+    bo_cyclic, bo_alpha, _, bo_share = _printed_controls(printed, "5-2")
+    validation, _ = collective_for_thrust(bo, bo_cyclic, bo_alpha, float(bo.rotor.value("weight", "lbf")) * bo_share,
+                                          n_harmonics=n_harmonics)
     bo_thesis = float(printed[COLLECTIVE_VALIDATION])
     validated = abs(validation - bo_thesis) <= default_tolerance(str(printed[COLLECTIVE_VALIDATION]))
     thesis = float(printed[COLLECTIVE_CLAIM])
     tol = default_tolerance(str(printed[COLLECTIVE_CLAIM]))
     bound = float(collective[np.argmin(weights)])
-    status = THESIS_INCONSISTENCY if validated and thesis < bound - tol else "differs"
+    status = THESIS_INCONSISTENCY if validated and thesis < bound - tol else DIFFERS
     W, C = ("weight",), ("claim",)
     return xr.Dataset(
         {"collective": variable(collective, W, "degree", "collective theta_75 lifting the weight at Table 5-4's "
@@ -219,7 +223,7 @@ def collective_counterexample(thesis_claims, rotor="hart1", reference="bo105",
          "validation_collective": variable(validation, (), "degree", "collective of the BO-105-type rotor lifting its "
                                            "weight at Table 5-2's cyclic and shaft tilts"),
          "validation_thesis": variable(bo_thesis, (), "degree", "collective theta_75, thesis Table 5-2"),
-         "validation_status": variable(REPRODUCED if validated else "differs", (), "1",
+         "validation_status": variable(REPRODUCED if validated else DIFFERS, (), "1",
                                        "the validation collective within the claim's tolerance"),
          "thesis_value": variable([thesis], C, "degree", "collective theta_75, thesis Table 5-4"),
          "bound_value": variable([bound], C, "degree", "collective lifting the lightest weight of the bounds"),

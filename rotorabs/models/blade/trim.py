@@ -45,7 +45,7 @@ from rotorabs.models.blade import loads as loads_mod
 from rotorabs.models.blade import modes
 
 __all__ = ["UNKNOWNS", "SEA_LEVEL_DENSITY", "FLAT_PLATE_AREA", "Vehicle", "tail_rotor_thrust",
-           "vehicle_residuals", "Rotor", "TrimResult", "trim"]
+           "vehicle_residuals", "inflow_residual", "Rotor", "TrimResult", "trim"]
 
 UNKNOWNS = ("theta_75", "theta_1c", "theta_1s", "alpha_s", "phi_s", "theta_tr")
 """Trim unknowns (rad), in the order of :attr:`TrimResult.values`."""
@@ -209,6 +209,13 @@ class TrimResult:
         return dict(zip(UNKNOWNS, np.degrees(self.values).tolist()))
 
 
+def inflow_residual(induced, thrust_coefficient, flight):
+    """Momentum-theory residual of the mean induced inflow (Eq. B.2): ``lambda_0 - C_T / (2 sqrt(mu^2 +
+    lambda^2))`` with ``mu`` and the mean total inflow ``lambda`` of ``flight`` (:meth:`Rotor.flight` of
+    ``induced``); all nondimensional by tip speed."""
+    return induced - thrust_coefficient / (2.0 * np.hypot(flight.mu, flight.inflow.mean))
+
+
 def trim(rotor, vehicle, mu_inf, initial=None, n_harmonics=5, tol=1e-9, max_iter=25, step=1e-6):
     """Propulsive trim (Newton on the six equilibrium residuals and the inflow residual).
 
@@ -233,9 +240,8 @@ def trim(rotor, vehicle, mu_inf, initial=None, n_harmonics=5, tol=1e-9, max_iter
         flight = rotor.flight(mu_inf, z[3], z[6])
         res = rotor.respond(controls, flight, n_harmonics, state["response"])
         F, M = rotor.hub(res, controls, flight)
-        lam = flight.inflow.mean
-        r_inflow = z[6] - F[2] / (2.0 * np.hypot(flight.mu, lam))
-        r = np.concatenate([vehicle_residuals(F, M, z[3], z[4], z[5], mu_inf, vehicle), [r_inflow]])
+        r = np.concatenate([vehicle_residuals(F, M, z[3], z[4], z[5], mu_inf, vehicle),
+                            [inflow_residual(z[6], F[2], flight)]])
         return r, res, controls, flight, F, M
 
     it = 0
